@@ -232,3 +232,76 @@ fn bad_input_gives_typed_errors() {
     assert!(e.to_string().contains("detail band m = 2"), "{e}");
     assert!(waverec(&c, &w, 16).is_err());
 }
+
+/// The packed in-place transforms hold exactly the bands of the `Coeffs` API, concatenated
+/// in PyWavelets' `wavedec` order, and reconstruct exactly as it does; dirty buffers and
+/// odd intermediate lengths included.
+#[test]
+fn packed_in_place_transforms_equal_the_band_api_bit_for_bit() {
+    for name in ["haar", "db2", "db10", "sym8", "coif5", "db20"] {
+        let w = Wavelet::new(name).unwrap();
+        for n in (1..=130).chain([255, 256, 257, 1000, 1001, 4099]) {
+            let x = lcg_signal(n, 11 * n as u64 + 5);
+            for level in 1..=max_level(n).max(1).min(8) {
+                let Ok(plan) = Dwt::new(&w, n, level) else {
+                    assert_eq!(n, 1);
+                    continue;
+                };
+                let c = plan.decompose(&x).unwrap();
+                let flat: Vec<f64> = c
+                    .approx
+                    .iter()
+                    .chain(c.details.iter().flatten())
+                    .copied()
+                    .collect();
+                let offsets = plan.packed_offsets();
+                assert_eq!(plan.packed_len(), flat.len(), "{name} n={n} J={level}");
+                assert_eq!(offsets.len(), level + 2);
+                assert_eq!(offsets[level + 1], flat.len());
+                assert!(plan.packed_len() <= n + level);
+                let mut scratch = vec![f64::NAN; plan.packed_scratch_len()];
+                let mut buf = vec![f64::NAN; plan.packed_len()];
+                plan.decompose_packed(&x, &mut buf, &mut scratch).unwrap();
+                assert!(buf == flat, "{name} n={n} J={level}: borrowed input");
+                let mut inplace = vec![f64::NAN; plan.packed_len()];
+                inplace[..n].copy_from_slice(&x);
+                scratch.fill(f64::NAN);
+                plan.decompose_packed_in_place(&mut inplace, &mut scratch)
+                    .unwrap();
+                assert!(inplace == flat, "{name} n={n} J={level}: in place");
+                for m in 1..=level {
+                    assert!(buf[offsets[m]..offsets[m + 1]] == c.details[m - 1][..]);
+                }
+                let y = plan.reconstruct(&c).unwrap();
+                scratch.fill(f64::NAN);
+                plan.reconstruct_packed_in_place(&mut inplace, &mut scratch)
+                    .unwrap();
+                assert!(inplace[..n] == y[..], "{name} n={n} J={level}: reconstruct");
+            }
+        }
+    }
+}
+
+#[test]
+fn packed_transforms_reject_wrong_sizes() {
+    let w = Wavelet::new("db4").unwrap();
+    let plan = Dwt::new(&w, 100, 3).unwrap();
+    let x = lcg_signal(100, 1);
+    let mut buf = vec![0.0; plan.packed_len()];
+    let mut scratch = vec![0.0; plan.packed_scratch_len()];
+    let short = plan.packed_scratch_len() - 1;
+    for err in [
+        plan.decompose_packed(&x[..99], &mut buf, &mut scratch),
+        plan.decompose_packed(&x, &mut buf[..99], &mut scratch),
+        plan.decompose_packed(&x, &mut buf, &mut scratch[..short]),
+        plan.reconstruct_packed_in_place(&mut buf[..99], &mut scratch),
+    ] {
+        assert!(matches!(err, Err(Error::LengthMismatch { .. })), "{err:?}");
+    }
+    let mut bad = x.clone();
+    bad[42] = f64::NAN;
+    assert!(matches!(
+        plan.decompose_packed(&bad, &mut buf, &mut scratch),
+        Err(Error::NonFinite { index: 42, .. })
+    ));
+}

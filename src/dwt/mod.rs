@@ -19,6 +19,7 @@
 
 mod kernel;
 mod mode;
+mod packed;
 mod symmetric;
 
 pub use mode::Mode;
@@ -26,7 +27,7 @@ pub use symmetric::SymmetricDwt;
 
 use crate::error::{check_signal, Error, Result};
 use crate::wavelet::Wavelet;
-use kernel::{forward_level, inverse_level, wrapped_len};
+use kernel::{fill_forward, fill_inverse, forward_from, inverse_from, wrapped_len};
 
 /// Wavelet coefficients of a J-level decomposition, coarsest first.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -132,9 +133,10 @@ impl Dwt {
         self.lengths[self.level + 1 - m]
     }
 
-    /// Length of the scratch slice the `_with_scratch` methods need.
+    /// Length of the scratch slice the `_with_scratch` methods need: one level's polyphase
+    /// buffer (about n values) and the first approximation band (n/2 values).
     pub fn scratch_len(&self) -> usize {
-        wrapped_len(self.length, self.wavelet.len()) + self.length + self.length.div_ceil(2)
+        wrapped_len(self.length, self.wavelet.len()) + self.length.div_ceil(2)
     }
 
     /// Empty coefficient arrays of the right lengths, for [`Dwt::decompose_with_scratch`].
@@ -173,30 +175,25 @@ impl Dwt {
         self.check_len("signal", self.length, x.len())?;
         check_signal(x)?;
         self.check_coeffs(out)?;
-        self.check_len(
-            "scratch",
-            self.scratch_len(),
-            scratch.len().min(self.scratch_len()),
-        )?;
+        self.check_scratch(scratch, self.scratch_len())?;
         let (wrapped, approx_buf) =
             scratch.split_at_mut(wrapped_len(self.length, self.wavelet.len()));
         let (lo, hi) = (self.wavelet.rec_lo(), self.wavelet.rec_hi());
-        // approx_buf holds the current approximation: level j input in [..L_j].
-        approx_buf[..self.length].copy_from_slice(x);
+        let taps = lo.len();
+        // Level j reads its input (x, then the approximation in approx_buf) into `wrapped`
+        // first, so its approximation can overwrite that input in approx_buf.
         for j in 1..=self.level {
             let len_in = self.lengths[j - 1];
             let len_out = self.lengths[j];
             let m = self.level + 1 - j; // detail of level j is scale m
-            let (input, rest) = approx_buf.split_at_mut(len_in);
+            let input = if j == 1 { x } else { &approx_buf[..len_in] };
+            fill_forward(input, taps, wrapped);
             let ca = if j == self.level {
                 &mut out.approx[..]
             } else {
-                &mut rest[..len_out]
+                &mut approx_buf[..len_out]
             };
-            forward_level(input, lo, hi, wrapped, ca, &mut out.details[m - 1]);
-            if j < self.level {
-                approx_buf.copy_within(len_in..len_in + len_out, 0);
-            }
+            forward_from(len_in, lo, hi, wrapped, ca, &mut out.details[m - 1]);
         }
         Ok(())
     }
@@ -224,43 +221,40 @@ impl Dwt {
     ) -> Result<()> {
         self.check_coeffs(coeffs)?;
         self.check_len("output", self.length, out.len())?;
-        self.check_len(
-            "scratch",
-            self.scratch_len(),
-            scratch.len().min(self.scratch_len()),
-        )?;
+        self.check_scratch(scratch, self.scratch_len())?;
         let (wrapped, approx_buf) =
             scratch.split_at_mut(wrapped_len(self.length, self.wavelet.len()));
         let (lo, hi) = (self.wavelet.rec_lo(), self.wavelet.rec_hi());
-        let top = self.lengths[self.level];
-        approx_buf[..top].copy_from_slice(&coeffs.approx);
-        // Ping-pong: the current approximation sits at the start of approx_buf (level j),
-        // the next one is written to `out` and copied back, except at the last level.
+        let taps = lo.len();
+        // Level j reads cA_j and cD_j into `wrapped`, then writes cA_(j−1) over cA_j in
+        // approx_buf (or the signal into `out` at j = 1).
         for j in (1..=self.level).rev() {
             let len_out = self.lengths[j - 1];
             let m = self.level + 1 - j;
             let half = self.lengths[j];
-            if j == 1 {
-                inverse_level(
-                    &approx_buf[..half],
-                    &coeffs.details[m - 1],
-                    lo,
-                    hi,
-                    wrapped,
-                    out,
-                );
+            let ca = if j == self.level {
+                &coeffs.approx[..]
             } else {
-                let (cur, next) = approx_buf.split_at_mut(half);
-                inverse_level(
-                    cur,
-                    &coeffs.details[m - 1],
-                    lo,
-                    hi,
-                    wrapped,
-                    &mut next[..len_out],
-                );
-                approx_buf.copy_within(half..half + len_out, 0);
-            }
+                &approx_buf[..half]
+            };
+            fill_inverse(ca, &coeffs.details[m - 1], taps, wrapped);
+            let dst = if j == 1 {
+                &mut out[..]
+            } else {
+                &mut approx_buf[..len_out]
+            };
+            inverse_from(half, lo, hi, wrapped, dst);
+        }
+        Ok(())
+    }
+
+    fn check_scratch(&self, scratch: &[f64], needed: usize) -> Result<()> {
+        if scratch.len() < needed {
+            return Err(Error::LengthMismatch {
+                what: "scratch".into(),
+                expected: needed,
+                got: scratch.len(),
+            });
         }
         Ok(())
     }
