@@ -24,6 +24,40 @@ pub(crate) fn exponent(x: &[f64]) -> i32 {
     binary_exponent(m)
 }
 
+/// [`crate::error::check_signal`] and [`exponent`] in one pass over `x`: the k by which `x`
+/// is to be divided, or the error naming the first bad sample.
+///
+/// # Errors
+/// As [`crate::error::check_signal`].
+pub(crate) fn checked_exponent(x: &[f64]) -> crate::Result<i32> {
+    const LANES: usize = 8;
+    // Lane-wise maxima and a lane-wise "bad" flag vectorise; NaN fails `a <= MAX_MAGNITUDE`.
+    let mut max = [0.0f64; LANES];
+    let mut bad = false;
+    let chunks = x.chunks_exact(LANES);
+    let tail = chunks.remainder();
+    for c in chunks {
+        for i in 0..LANES {
+            let a = c[i].abs();
+            bad |= !(a <= crate::error::MAX_MAGNITUDE);
+            max[i] = if a > max[i] { a } else { max[i] };
+        }
+    }
+    for &v in tail {
+        let a = v.abs();
+        bad |= !(a <= crate::error::MAX_MAGNITUDE);
+        max[0] = if a > max[0] { a } else { max[0] };
+    }
+    if bad || x.is_empty() {
+        crate::error::check_signal(x)?;
+    }
+    let m = max.iter().copied().fold(0.0f64, f64::max);
+    if m == 0.0 || (RANGE_MIN..=RANGE_MAX).contains(&m) {
+        return Ok(0);
+    }
+    Ok(binary_exponent(m))
+}
+
 /// floor(log2 m) for a finite m > 0, subnormals included.
 fn binary_exponent(m: f64) -> i32 {
     let bits = m.to_bits();
@@ -73,6 +107,26 @@ pub(crate) fn apply(x: &mut [f64], k: i32) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn checked_exponent_agrees_with_the_two_passes() {
+        let cases: [&[f64]; 7] = [
+            &[1.0, -3.0, 1e90],
+            &[0.0; 17],
+            &[1e-200, -3e-200, 5e-201, 0.0, 1e-250, 2e-199, 7e-300, 1e-220, -4e-199],
+            &[1e295, -2e299, 1.0],
+            &[3.0, 2.0, f64::NAN, 1.0],
+            &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, f64::NEG_INFINITY],
+            &[1.0, 2e300],
+        ];
+        for x in cases {
+            match crate::error::check_signal(x) {
+                Ok(()) => assert_eq!(checked_exponent(x).unwrap(), exponent(x), "{x:?}"),
+                Err(e) => assert_eq!(checked_exponent(x).unwrap_err().to_string(), e.to_string()),
+            }
+        }
+        assert_eq!(checked_exponent(&[]).unwrap_err(), crate::Error::EmptySignal);
+    }
 
     #[test]
     fn exponent_and_ldexp_are_exact() {

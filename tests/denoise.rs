@@ -2,7 +2,9 @@
 
 mod common;
 use common::golden::{f64s, max_abs, max_abs_diff, parse};
-use gyrowave::denoise::{denoise, estimate, DenoiseOptions, Detrend, EstimateOptions};
+use gyrowave::denoise::{
+    denoise, denoise_owned, estimate, DenoiseOptions, Detrend, EstimateOptions, Transform,
+};
 use gyrowave::dwt::Dwt;
 use gyrowave::synth::{synthesize_parts, SynthParams};
 use gyrowave::threshold::{Rule, ThresholdFn};
@@ -296,4 +298,44 @@ fn real_adis_log_reaches_the_recorded_maximum() {
         "{e:?}"
     );
     assert!(e.converged);
+}
+
+/// `denoise_owned` (the in-place path the npm package takes) gives exactly `denoise`'s result
+/// for every rule, detrending, odd lengths, huge magnitudes and the SWT; with the periodized
+/// DWT it returns the caller's own buffer when its capacity holds the packed bands.
+#[test]
+fn owned_input_is_denoised_in_place_with_the_same_result() {
+    let rules = [Rule::Fractal, Rule::Universal, Rule::LevelMad, Rule::Sure, Rule::Bayes];
+    for (i, n) in [64usize, 100, 1001, 4096, 5000].into_iter().enumerate() {
+        let p = SynthParams {
+            length: n,
+            gamma: 0.7,
+            q: 1.0,
+            sigma_w2: 0.5,
+            bias: 3.0,
+            seed: i as u64 + 1,
+        };
+        let x = synthesize_parts(&p).unwrap().total(p.bias);
+        for (r, rule) in rules.into_iter().enumerate() {
+            let mut o = opts("db10", 5, rule, ThresholdFn::Soft);
+            o.estimate.detrend = [Detrend::None, Detrend::Mean, Detrend::Linear][r % 3];
+            if r == 4 {
+                o.estimate.transform = Transform::Swt;
+            }
+            for scale in [1.0, 2f64.powi(400), 2f64.powi(-700)] {
+                let y: Vec<f64> = x.iter().map(|v| v * scale).collect();
+                let a = denoise(&y, &o).unwrap();
+                let b = denoise_owned(y.clone(), &o).unwrap();
+                assert!(a == b, "n={n} {rule:?} scale={scale}");
+            }
+        }
+        let o = DenoiseOptions::default();
+        let y = x.clone();
+        let ptr = y.as_ptr();
+        let b = denoise_owned(y, &o).unwrap();
+        if n % 32 == 0 {
+            assert_eq!(b.signal.as_ptr(), ptr, "n={n}: the input buffer is reused");
+        }
+        assert!(b == denoise(&x, &o).unwrap());
+    }
 }

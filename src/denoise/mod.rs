@@ -25,6 +25,7 @@
 //! `norm=True`). Scale m = 1 is the coarsest detail band, m = J the finest.
 
 mod detrend;
+mod prepared;
 mod preset;
 mod rules;
 mod transform;
@@ -35,12 +36,11 @@ pub use detrend::Detrend;
 pub use preset::Preset;
 pub use transform::Transform;
 
-use crate::error::{check_signal, Error, Result};
+use crate::error::{Error, Result};
 use crate::noise::{fit, FitOptions, Method, ScaleStat};
-use crate::threshold::{mad, universal_factor, Rule, ThresholdFn, MAD_TO_SIGMA};
-use crate::wavelet::Wavelet;
+use crate::threshold::{mad_in, universal_factor, Rule, ThresholdFn, MAD_TO_SIGMA};
+use prepared::{prepare, Input, Prepared};
 use serde::Serialize;
-use transform::Plan;
 
 /// Options of [`estimate`]. Defaults: db10, J = 5, every detail scale, `ml`, tolerance 1e-12,
 /// no detrending, classic (mean-square) fit, periodized DWT, noise level `finest-mad`.
@@ -188,43 +188,6 @@ pub struct Denoised {
     pub warnings: Vec<String>,
 }
 
-struct Prepared {
-    plan: Plan,
-    trend: (f64, f64),
-    coeffs: crate::dwt::Coeffs,
-    counts: Vec<usize>,
-    /// The data were divided by 2^k ([`crate::scale`]); 0 for ordinary magnitudes.
-    k: i32,
-}
-
-fn prepare(x: &[f64], o: &EstimateOptions) -> Result<Prepared> {
-    check_signal(x)?;
-    let k = crate::scale::exponent(x);
-    if k != 0 {
-        let mut p = prepare(&crate::scale::scaled(x, -k), o)?;
-        p.k = k;
-        return Ok(p);
-    }
-    let wavelet = Wavelet::new(&o.wavelet)?;
-    let plan = Plan::new(&wavelet, x.len(), o.level, o.transform, o.mode)?;
-    let trend = o.detrend.fit(x);
-    let coeffs = if trend == (0.0, 0.0) {
-        plan.decompose(x)?
-    } else {
-        let mut y = x.to_vec();
-        detrend::apply(&mut y, trend, -1.0);
-        plan.decompose(&y)?
-    };
-    let counts = plan.counts(&coeffs);
-    Ok(Prepared {
-        plan,
-        trend,
-        coeffs,
-        counts,
-        k: 0,
-    })
-}
-
 /// Brings an estimate made on data divided by 2^k back to the original units: variances
 /// times 4^k, thresholds times 2^k, L − k ln 2 · Σ N(m) over the fitted scales.
 ///
@@ -338,13 +301,14 @@ fn robust_stat(m: usize, mad_m: f64, count: usize) -> ScaleStat {
     }
 }
 
-fn fit_model(p: &Prepared, n: usize, o: &EstimateOptions) -> Result<Estimate> {
+fn fit_model(p: &mut Prepared, o: &EstimateOptions) -> Result<Estimate> {
     let used = selected_scales(o)?;
-    let bands = &p.coeffs.details;
-    let mads: Vec<f64> = bands.iter().map(|d| mad(d)).collect();
+    let n = p.n;
+    let bands = p.bands.details();
+    let mads: Vec<f64> = bands.iter().map(|d| mad_in(d, &mut p.work)).collect();
     // One pass over each band: the classic statistic of every scale, m = 1 .. J.
     let all_classic: Vec<ScaleStat> = (1..=o.level)
-        .map(|m| classic_stat(m, &bands[m - 1], p.counts[m - 1]))
+        .map(|m| classic_stat(m, bands[m - 1], p.counts[m - 1]))
         .collect();
     let classic: Vec<ScaleStat> = used.iter().map(|&m| all_classic[m - 1]).collect();
     let f = if o.robust {
@@ -427,49 +391,66 @@ fn fit_model(p: &Prepared, n: usize, o: &EstimateOptions) -> Result<Estimate> {
 /// ([`Error::InvalidLevel`]), names ([`Error::UnknownName`]) and options
 /// ([`Error::InvalidParameter`]).
 pub fn estimate(x: &[f64], o: &EstimateOptions) -> Result<Estimate> {
-    let p = prepare(x, o)?;
-    let mut e = fit_model(&p, x.len(), o)?;
+    let mut p = prepare(Input::Borrowed(x), o)?;
+    let mut e = fit_model(&mut p, o)?;
     unscale(&mut e, p.k)?;
     Ok(e)
 }
 
 /// Denoises `x` by thresholding its detail bands (see the module docs).
 ///
+/// With the periodized DWT the pipeline needs, beyond `x` and the returned signal, one
+/// scratch buffer of about n values.
+///
 /// # Errors
 /// As [`estimate`].
 pub fn denoise(x: &[f64], o: &DenoiseOptions) -> Result<Denoised> {
+    run_denoise(Input::Borrowed(x), o)
+}
+
+/// [`denoise`] taking the signal by value: with the periodized DWT its buffer is transformed
+/// in place and returned as [`Denoised::signal`], so the only other memory is one scratch
+/// buffer of about n values (the npm package calls this one).
+///
+/// # Errors
+/// As [`estimate`].
+pub fn denoise_owned(x: Vec<f64>, o: &DenoiseOptions) -> Result<Denoised> {
+    run_denoise(Input::Owned(x), o)
+}
+
+fn run_denoise(x: Input<'_>, o: &DenoiseOptions) -> Result<Denoised> {
     let mut p = prepare(x, &o.estimate)?;
-    let n = x.len();
+    let n = p.n;
     let wants_model = o.rule.needs_model()
         || (o.rule.uses_noise_level() && o.estimate.noise_level == NoiseLevel::Model);
     let mut model = if wants_model {
-        Some(fit_model(&p, n, &o.estimate)?)
+        Some(fit_model(&mut p, &o.estimate)?)
     } else {
         None
     };
     let thresholds = rules::thresholds(
         o.rule,
         o.estimate.noise_level,
-        &p.coeffs.details,
+        &p.bands.details(),
         &p.counts,
         n,
         model.as_ref(),
+        &mut p.work,
     );
     if let Some(e) = model.as_mut() {
         unscale(e, p.k)?;
     }
-    for (band, &t) in p.coeffs.details.iter_mut().zip(&thresholds) {
+    for (band, &t) in p.bands.details_mut().into_iter().zip(&thresholds) {
         o.threshold.apply_band(band, t);
     }
-    let mut signal = p.plan.reconstruct(&p.coeffs)?;
-    detrend::apply(&mut signal, p.trend, 1.0);
-    crate::scale::apply(&mut signal, p.k);
-    let mut thresholds = thresholds;
-    crate::scale::apply(&mut thresholds, p.k);
+    let k = p.k;
     let warnings = match &model {
         Some(e) => e.warnings.clone(),
         None => p.plan.warnings().to_vec(),
     };
+    let signal = p.reconstruct()?;
+    let mut thresholds = thresholds;
+    crate::scale::apply(&mut thresholds, k);
     Ok(Denoised {
         signal,
         model,

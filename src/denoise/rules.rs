@@ -2,35 +2,37 @@
 
 use super::Estimate;
 use crate::threshold::{
-    bayes_threshold, mad, sure_threshold, universal_factor, NoiseLevel, Rule, MAD_TO_SIGMA,
+    bayes_threshold, mad_in, sure_threshold, universal_factor, NoiseLevel, Rule, MAD_TO_SIGMA,
 };
 
 /// t_m, index m − 1, for `details` (scale m = 1 coarsest first) of a signal of n samples.
 /// `counts` are the independent coefficient counts N(m); `model` must be given for
-/// `fractal` and for [`NoiseLevel::Model`].
+/// `fractal` and for [`NoiseLevel::Model`]; `work` holds at least as many values as the
+/// longest band (for the MADs).
 pub(crate) fn thresholds(
     rule: Rule,
     noise: NoiseLevel,
-    details: &[Vec<f64>],
+    details: &[&[f64]],
     counts: &[usize],
     n: usize,
     model: Option<&Estimate>,
+    work: &mut [f64],
 ) -> Vec<f64> {
     let level = details.len();
     let factor = universal_factor(n);
-    let finest_sigma = || mad(&details[level - 1]) / MAD_TO_SIGMA;
+    let mut mad = |d: &[f64]| mad_in(d, work);
     match rule {
         Rule::Fractal => model
             .map(|e| e.scales.iter().map(|s| s.threshold).collect())
             .unwrap_or_else(|| vec![0.0; level]),
-        Rule::Universal => vec![finest_sigma() * factor; level],
+        Rule::Universal => vec![mad(details[level - 1]) / MAD_TO_SIGMA * factor; level],
         Rule::LevelMad => details
             .iter()
             .map(|d| mad(d) / MAD_TO_SIGMA * factor)
             .collect(),
         Rule::Sure | Rule::Bayes => {
             let sigmas: Vec<f64> = match noise {
-                NoiseLevel::FinestMad => vec![finest_sigma(); level],
+                NoiseLevel::FinestMad => vec![mad(details[level - 1]) / MAD_TO_SIGMA; level],
                 NoiseLevel::LevelMad => details.iter().map(|d| mad(d) / MAD_TO_SIGMA).collect(),
                 NoiseLevel::Model => model
                     .map(|e| e.scales.iter().map(|s| s.model_variance.sqrt()).collect())

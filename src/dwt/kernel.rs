@@ -89,19 +89,6 @@ fn has_fma() -> bool {
     }
 }
 
-/// Forward level: `x` (length L ≥ 1) → `ca`, `cd` (each of length ceil(L/2)).
-/// `wrapped` must hold at least `wrapped_len(L, taps)` values; its contents are overwritten.
-pub(crate) fn forward_level(
-    x: &[f64],
-    rec_lo: &[f64],
-    rec_hi: &[f64],
-    wrapped: &mut [f64],
-    ca: &mut [f64],
-    cd: &mut [f64],
-) {
-    fill_forward(x, rec_lo.len(), wrapped);
-    forward_from(x.len(), rec_lo, rec_hi, wrapped, ca, cd);
-}
 
 /// The forward fill: the polyphase halves `E[u] = P[2u]`, `O[u] = P[2u + 1]` of `x` (length
 /// L ≥ 1) into `wrapped` (at least `wrapped_len(L, taps)` values), zero-padded to whole blocks.
@@ -212,19 +199,6 @@ fn forward_generic<const FMA: bool>(
     }
 }
 
-/// Inverse level: `ca`, `cd` (each of length h) → `out` (length L, with ceil(L/2) = h).
-/// `wrapped` must hold at least `wrapped_len(2h, taps)` values; its contents are overwritten.
-pub(crate) fn inverse_level(
-    ca: &[f64],
-    cd: &[f64],
-    rec_lo: &[f64],
-    rec_hi: &[f64],
-    wrapped: &mut [f64],
-    out: &mut [f64],
-) {
-    fill_inverse(ca, cd, rec_lo.len(), wrapped);
-    inverse_from(ca.len(), rec_lo, rec_hi, wrapped, out);
-}
 
 /// Lengths of the inverse's padded coefficient arrays, and the number of output pairs:
 /// `(pad_len, used)`.

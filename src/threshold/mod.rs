@@ -230,10 +230,21 @@ pub fn universal_factor(n: usize) -> f64 {
 /// median(|d|), not centred (the mean of the two middle values for an even count); 0 for an
 /// empty band.
 pub fn mad(d: &[f64]) -> f64 {
+    mad_in(d, &mut vec![0.0; d.len()])
+}
+
+/// [`mad`] using `work` (at least `d.len()` values, overwritten) instead of allocating.
+///
+/// # Panics
+/// When `work` is shorter than `d`.
+pub fn mad_in(d: &[f64], work: &mut [f64]) -> f64 {
     if d.is_empty() {
         return 0.0;
     }
-    let mut a: Vec<f64> = d.iter().map(|v| v.abs()).collect();
+    let a = &mut work[..d.len()];
+    for (w, v) in a.iter_mut().zip(d) {
+        *w = v.abs();
+    }
     let mid = a.len() / 2;
     let (_, &mut upper, _) = a.select_nth_unstable_by(mid, f64::total_cmp);
     if a.len() % 2 == 1 {

@@ -1,0 +1,186 @@
+//! Steps 1–2 and 5 of the pipeline: check and scale the signal, remove the trend, transform;
+//! and back. The seed's transform (the periodized DWT) runs on one packed buffer in place
+//! ([`crate::dwt::Dwt::decompose_packed`]): beyond the input and the output, the pipeline
+//! then needs one scratch buffer of about n values, and when the caller hands over the input
+//! ([`Input::Owned`]) the output is written into the input's own buffer.
+
+use super::detrend;
+use super::transform::Plan;
+use super::EstimateOptions;
+use crate::dwt::{Coeffs, Dwt};
+use crate::error::Result;
+use crate::wavelet::Wavelet;
+
+/// The signal handed to the pipeline.
+pub(crate) enum Input<'a> {
+    /// Borrowed: the output is a new buffer.
+    Borrowed(&'a [f64]),
+    /// Owned: its buffer becomes the packed coefficients, then the output.
+    Owned(Vec<f64>),
+}
+
+impl Input<'_> {
+    fn as_slice(&self) -> &[f64] {
+        match self {
+            Input::Borrowed(x) => x,
+            Input::Owned(v) => v,
+        }
+    }
+}
+
+/// The coefficients the rules work on.
+pub(crate) enum Bands {
+    /// The periodized DWT in the packed layout; band b is `buf[offsets[b]..offsets[b + 1]]`
+    /// (b = 0 the approximation, b = m the detail scale m).
+    Packed {
+        dwt: Dwt,
+        buf: Vec<f64>,
+        offsets: Vec<usize>,
+    },
+    /// Any other transform, one vector per band.
+    Split(Coeffs),
+}
+
+impl Bands {
+    /// The detail bands, scale m = 1 (coarsest) first.
+    pub(crate) fn details(&self) -> Vec<&[f64]> {
+        match self {
+            Bands::Packed { buf, offsets, .. } => {
+                offsets.windows(2).skip(1).map(|w| &buf[w[0]..w[1]]).collect()
+            }
+            Bands::Split(c) => c.details.iter().map(Vec::as_slice).collect(),
+        }
+    }
+
+    /// The detail bands, mutable, scale m = 1 (coarsest) first.
+    pub(crate) fn details_mut(&mut self) -> Vec<&mut [f64]> {
+        match self {
+            Bands::Packed { buf, offsets, .. } => {
+                let end = offsets[offsets.len() - 1];
+                let (_, mut rest) = buf[..end].split_at_mut(offsets[1]);
+                let mut out = Vec::with_capacity(offsets.len() - 2);
+                for w in offsets.windows(2).skip(1) {
+                    let (band, tail) = rest.split_at_mut(w[1] - w[0]);
+                    out.push(band);
+                    rest = tail;
+                }
+                out
+            }
+            Bands::Split(c) => c.details.iter_mut().map(Vec::as_mut_slice).collect(),
+        }
+    }
+}
+
+/// A transformed signal, ready for the fit and the thresholds.
+pub(crate) struct Prepared {
+    pub(crate) plan: Plan,
+    /// The removed trend (a + b·t), to be added back.
+    pub(crate) trend: (f64, f64),
+    pub(crate) bands: Bands,
+    /// N(m), index m − 1.
+    pub(crate) counts: Vec<usize>,
+    /// Scratch of at least n values (MADs, the inverse transform).
+    pub(crate) work: Vec<f64>,
+    /// The data were divided by 2^k ([`crate::scale`]); 0 for ordinary magnitudes.
+    pub(crate) k: i32,
+    /// The signal length n.
+    pub(crate) n: usize,
+}
+
+/// Checks, scales, detrends and transforms the signal.
+///
+/// # Errors
+/// Bad signals, levels, names (see [`super::estimate`]).
+pub(crate) fn prepare(input: Input<'_>, o: &EstimateOptions) -> Result<Prepared> {
+    let x = input.as_slice();
+    let n = x.len();
+    let k = crate::scale::checked_exponent(x)?;
+    let wavelet = Wavelet::new(&o.wavelet)?;
+    let plan = Plan::new(&wavelet, n, o.level, o.transform, o.mode)?;
+    let (bands, trend, work) = match &plan {
+        Plan::Periodic(dwt) => {
+            let mut work = vec![0.0; dwt.packed_scratch_len()];
+            let total = dwt.packed_len();
+            let (buf, trend) = match input {
+                Input::Borrowed(x) if k == 0 && o.detrend == detrend::Detrend::None => {
+                    let mut buf = vec![0.0; total];
+                    dwt.forward_packed(Some(x), &mut buf, &mut work);
+                    (buf, (0.0, 0.0))
+                }
+                input => {
+                    let mut buf = match input {
+                        Input::Owned(v) => v,
+                        Input::Borrowed(x) => {
+                            let mut v = Vec::with_capacity(total);
+                            v.extend_from_slice(x);
+                            v
+                        }
+                    };
+                    crate::scale::apply(&mut buf, -k);
+                    let trend = o.detrend.fit(&buf);
+                    detrend::apply(&mut buf, trend, -1.0);
+                    buf.resize(total, 0.0);
+                    dwt.forward_packed(None, &mut buf, &mut work);
+                    (buf, trend)
+                }
+            };
+            let offsets = dwt.packed_offsets();
+            let dwt = dwt.clone();
+            (Bands::Packed { dwt, buf, offsets }, trend, work)
+        }
+        _ => {
+            let owned;
+            let mut y: &[f64] = x;
+            if k != 0 {
+                owned = crate::scale::scaled(x, -k);
+                y = &owned;
+            }
+            let trend = o.detrend.fit(y);
+            let coeffs = if trend == (0.0, 0.0) {
+                plan.decompose(y)?
+            } else {
+                let mut z = y.to_vec();
+                detrend::apply(&mut z, trend, -1.0);
+                plan.decompose(&z)?
+            };
+            let longest = coeffs.details.iter().map(Vec::len).max().unwrap_or(0);
+            (Bands::Split(coeffs), trend, vec![0.0; longest])
+        }
+    };
+    let counts = match &bands {
+        Bands::Packed { offsets, .. } => offsets.windows(2).skip(1).map(|w| w[1] - w[0]).collect(),
+        Bands::Split(c) => plan.counts(c),
+    };
+    Ok(Prepared {
+        plan,
+        trend,
+        bands,
+        counts,
+        work,
+        k,
+        n,
+    })
+}
+
+impl Prepared {
+    /// The inverse transform, the trend added back and the scale undone: the output signal
+    /// (for packed bands, in the same buffer).
+    ///
+    /// # Errors
+    /// Only on an internal length mismatch.
+    pub(crate) fn reconstruct(self) -> Result<Vec<f64>> {
+        let mut signal = match self.bands {
+            Bands::Packed { dwt, mut buf, .. } => {
+                let mut work = self.work;
+                dwt.reconstruct_packed_in_place(&mut buf, &mut work)?;
+                drop(work);
+                buf.truncate(self.n);
+                buf
+            }
+            Bands::Split(c) => self.plan.reconstruct(&c)?,
+        };
+        detrend::apply(&mut signal, self.trend, 1.0);
+        crate::scale::apply(&mut signal, self.k);
+        Ok(signal)
+    }
+}
