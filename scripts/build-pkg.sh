@@ -4,21 +4,24 @@
 #   2. npm binaryen's wasm-opt -O3               (never Debian's, toolchain.md pitfall 2)
 #   3. pkg-template/ (entries, types, CLI, README) + licences, package.json merged
 # Prints the .wasm size raw and gzipped. Needs `bash scripts/setup.sh` first.
-# Usage: scripts/build-pkg.sh [--no-opt] [--simd]
-#   --simd  build with wasm SIMD (-C target-feature=+simd128; Node ≥ 16.4, Chrome 91, Firefox 89,
-#           Safari 16.4): about 20-25 % faster denoise, measured; off by default for reach.
+# Usage: scripts/build-pkg.sh [--no-opt] [--no-simd]
+#   The package is built with wasm SIMD (-C target-feature=+simd128), which every current
+#   engine has: Node ≥ 16.4, Chrome/Edge 91, Firefox 89, Safari 16.4. It is 25-35 % faster
+#   (measured: README, Performance). --no-simd builds the scalar module instead, for older
+#   engines (pkg-nosimd/ is not produced: the flag replaces pkg/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
 log() { printf '[build-pkg] %s\n' "$*" >&2; }
 
 opt=1
-simd=0
+simd=1
 for a in "$@"; do
   case "$a" in
     --no-opt) opt=0 ;;
     --simd) simd=1 ;;
-    *) echo "build-pkg.sh: unknown option '$a' (valid: --no-opt, --simd)" >&2; exit 2 ;;
+    --no-simd) simd=0 ;;
+    *) echo "build-pkg.sh: unknown option '$a' (valid: --no-opt, --no-simd)" >&2; exit 2 ;;
   esac
 done
 

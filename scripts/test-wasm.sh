@@ -2,6 +2,7 @@
 # Runs the native integration tests (tests/*.rs) compiled to wasm32, in two worlds:
 #   node    wasm-bindgen-test-runner in Node
 #   chrome  the same binaries in headless Debian Chromium through chromedriver
+#   simd    the tests built with wasm SIMD (+simd128, the npm package's build) in Node
 # Browser tests are skipped silently when something is off (toolchain.md pitfall 7), so this
 # script counts the "test result:" lines of each world and fails if a world ran no test or
 # any test failed. --release: the golden-vector sweeps are slow in a wasm debug build.
@@ -12,7 +13,7 @@ export PATH="$HOME/.cargo/bin:$PATH"
 export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner
 
 worlds=("$@")
-[ ${#worlds[@]} -eq 0 ] && worlds=(node chrome)
+[ ${#worlds[@]} -eq 0 ] && worlds=(node chrome simd)
 logdir=target/test-wasm
 mkdir -p "$logdir"
 status=0
@@ -22,6 +23,10 @@ for world in "${worlds[@]}"; do
   log="$logdir/$world.log"
   case "$world" in
     node) env_args=() ;;
+    simd)
+      # Its own target dir: other RUSTFLAGS would rebuild the scalar tests' artefacts.
+      env_args=("RUSTFLAGS=${RUSTFLAGS:-} -C target-feature=+simd128" CARGO_TARGET_DIR=target/wasm-simd)
+      ;;
     chrome)
       chromedriver=${CHROMEDRIVER:-/usr/bin/chromedriver}
       if [ ! -x "$chromedriver" ]; then
@@ -30,7 +35,7 @@ for world in "${worlds[@]}"; do
       fi
       env_args=(WASM_BINDGEN_USE_BROWSER=1 "CHROMEDRIVER=$chromedriver")
       ;;
-    *) echo "test-wasm.sh: unknown world '$world' (valid: chrome, node)" >&2; exit 2 ;;
+    *) echo "test-wasm.sh: unknown world '$world' (valid: chrome, node, simd)" >&2; exit 2 ;;
   esac
   echo "[test-wasm] $world: cargo test --target wasm32-unknown-unknown --release --tests" >&2
   set +e

@@ -31,7 +31,7 @@ pub(crate) fn exponent(x: &[f64]) -> i32 {
 /// As [`crate::error::check_signal`].
 pub(crate) fn checked_exponent(x: &[f64]) -> crate::Result<i32> {
     const LANES: usize = 8;
-    // Lane-wise maxima and a lane-wise "bad" flag vectorise; NaN fails `a <= MAX_MAGNITUDE`.
+    // Lane-wise maxima and one "bad" flag (NaN, ±∞ or above the limit) vectorise.
     let mut max = [0.0f64; LANES];
     let mut bad = false;
     let chunks = x.chunks_exact(LANES);
@@ -39,13 +39,13 @@ pub(crate) fn checked_exponent(x: &[f64]) -> crate::Result<i32> {
     for c in chunks {
         for i in 0..LANES {
             let a = c[i].abs();
-            bad |= !(a <= crate::error::MAX_MAGNITUDE);
+            bad |= a.is_nan() | (a > crate::error::MAX_MAGNITUDE);
             max[i] = if a > max[i] { a } else { max[i] };
         }
     }
     for &v in tail {
         let a = v.abs();
-        bad |= !(a <= crate::error::MAX_MAGNITUDE);
+        bad |= a.is_nan() | (a > crate::error::MAX_MAGNITUDE);
         max[0] = if a > max[0] { a } else { max[0] };
     }
     if bad || x.is_empty() {
@@ -113,10 +113,23 @@ mod tests {
         let cases: [&[f64]; 7] = [
             &[1.0, -3.0, 1e90],
             &[0.0; 17],
-            &[1e-200, -3e-200, 5e-201, 0.0, 1e-250, 2e-199, 7e-300, 1e-220, -4e-199],
+            &[
+                1e-200, -3e-200, 5e-201, 0.0, 1e-250, 2e-199, 7e-300, 1e-220, -4e-199,
+            ],
             &[1e295, -2e299, 1.0],
             &[3.0, 2.0, f64::NAN, 1.0],
-            &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, f64::NEG_INFINITY],
+            &[
+                1.0,
+                2.0,
+                3.0,
+                4.0,
+                5.0,
+                6.0,
+                7.0,
+                8.0,
+                9.0,
+                f64::NEG_INFINITY,
+            ],
             &[1.0, 2e300],
         ];
         for x in cases {
@@ -125,7 +138,10 @@ mod tests {
                 Err(e) => assert_eq!(checked_exponent(x).unwrap_err().to_string(), e.to_string()),
             }
         }
-        assert_eq!(checked_exponent(&[]).unwrap_err(), crate::Error::EmptySignal);
+        assert_eq!(
+            checked_exponent(&[]).unwrap_err(),
+            crate::Error::EmptySignal
+        );
     }
 
     #[test]

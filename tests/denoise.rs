@@ -305,7 +305,13 @@ fn real_adis_log_reaches_the_recorded_maximum() {
 /// DWT it returns the caller's own buffer when its capacity holds the packed bands.
 #[test]
 fn owned_input_is_denoised_in_place_with_the_same_result() {
-    let rules = [Rule::Fractal, Rule::Universal, Rule::LevelMad, Rule::Sure, Rule::Bayes];
+    let rules = [
+        Rule::Fractal,
+        Rule::Universal,
+        Rule::LevelMad,
+        Rule::Sure,
+        Rule::Bayes,
+    ];
     for (i, n) in [64usize, 100, 1001, 4096, 5000].into_iter().enumerate() {
         let p = SynthParams {
             length: n,

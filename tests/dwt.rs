@@ -242,7 +242,7 @@ fn packed_in_place_transforms_equal_the_band_api_bit_for_bit() {
         let w = Wavelet::new(name).unwrap();
         for n in (1..=130).chain([255, 256, 257, 1000, 1001, 4099]) {
             let x = lcg_signal(n, 11 * n as u64 + 5);
-            for level in 1..=max_level(n).max(1).min(8) {
+            for level in 1..=max_level(n).clamp(1, 8) {
                 let Ok(plan) = Dwt::new(&w, n, level) else {
                     assert_eq!(n, 1);
                     continue;

@@ -391,7 +391,20 @@ fn fit_model(p: &mut Prepared, o: &EstimateOptions) -> Result<Estimate> {
 /// ([`Error::InvalidLevel`]), names ([`Error::UnknownName`]) and options
 /// ([`Error::InvalidParameter`]).
 pub fn estimate(x: &[f64], o: &EstimateOptions) -> Result<Estimate> {
-    let mut p = prepare(Input::Borrowed(x), o)?;
+    run_estimate(Input::Borrowed(x), o)
+}
+
+/// [`estimate`] taking the signal by value: with the periodized DWT its buffer holds the
+/// coefficients, so the only other memory is one scratch buffer of about n values.
+///
+/// # Errors
+/// As [`estimate`].
+pub fn estimate_owned(x: Vec<f64>, o: &EstimateOptions) -> Result<Estimate> {
+    run_estimate(Input::Owned(x), o)
+}
+
+fn run_estimate(x: Input<'_>, o: &EstimateOptions) -> Result<Estimate> {
+    let mut p = prepare(x, o)?;
     let mut e = fit_model(&mut p, o)?;
     unscale(&mut e, p.k)?;
     Ok(e)

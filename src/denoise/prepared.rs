@@ -45,9 +45,11 @@ impl Bands {
     /// The detail bands, scale m = 1 (coarsest) first.
     pub(crate) fn details(&self) -> Vec<&[f64]> {
         match self {
-            Bands::Packed { buf, offsets, .. } => {
-                offsets.windows(2).skip(1).map(|w| &buf[w[0]..w[1]]).collect()
-            }
+            Bands::Packed { buf, offsets, .. } => offsets
+                .windows(2)
+                .skip(1)
+                .map(|w| &buf[w[0]..w[1]])
+                .collect(),
             Bands::Split(c) => c.details.iter().map(Vec::as_slice).collect(),
         }
     }

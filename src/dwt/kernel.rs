@@ -33,8 +33,14 @@
 //! longer read, so the outputs may overwrite it: that is how [`super::Dwt`]'s packed
 //! transforms run in place with one level's worth of scratch.
 
-/// Outputs per register block.
+/// Outputs per register block: two accumulator blocks (a and d, or e and o). 16 values are
+/// 4 + 4 AVX2 registers natively. In WebAssembly (f64x2) longer blocks measured faster in
+/// Node, whatever the spills: 8 → 16 → 32 outputs gave 38 → 30.5 → 27.5 ms for a 2^20
+/// denoise (64: no better).
+#[cfg(not(target_arch = "wasm32"))]
 const BLOCK: usize = 16;
+#[cfg(target_arch = "wasm32")]
+const BLOCK: usize = 32;
 
 /// The largest filter the kernels take (db20 and sym20 have 40 taps).
 pub(crate) const MAX_TAPS: usize = 64;
@@ -88,7 +94,6 @@ fn has_fma() -> bool {
         false
     }
 }
-
 
 /// The forward fill: the polyphase halves `E[u] = P[2u]`, `O[u] = P[2u + 1]` of `x` (length
 /// L ≥ 1) into `wrapped` (at least `wrapped_len(L, taps)` values), zero-padded to whole blocks.
@@ -198,7 +203,6 @@ fn forward_generic<const FMA: bool>(
         k0 += BLOCK;
     }
 }
-
 
 /// Lengths of the inverse's padded coefficient arrays, and the number of output pairs:
 /// `(pad_len, used)`.

@@ -9,10 +9,39 @@ use wasm_bindgen::JsCast;
 /// The result type of every binding: an error becomes a thrown JS `Error`.
 pub(crate) type WasmResult<T> = Result<T, JsError>;
 
-/// The longest signal a call accepts, 2^25 samples (about 93 h at 100 Hz). A transform holds
-/// about five copies of the signal in the 4 GiB of wasm32 memory; refusing longer input here
-/// keeps an out-of-memory abort out of reach.
-pub(crate) const MAX_SAMPLES: usize = 1 << 25;
+/// The longest signal a call accepts, 2^28 samples (about 74 h at 1 kHz; its copy alone is
+/// 2 GiB). Within it, each call first makes sure the WebAssembly memory can hold everything the
+/// call will allocate ([`reserve_heap`]), so that reaching the 4 GiB a wasm32 module can
+/// address is a thrown `Error`, never an abort inside the allocator.
+pub(crate) const MAX_SAMPLES: usize = 1 << 28;
+
+/// Fixed allowance of [`reserve_heap`] beyond the per-sample bytes (plans, tables, results).
+const HEAP_SLACK: usize = 1 << 20;
+
+/// Makes sure `n · bytes_per_sample` bytes (plus a small fixed allowance) can be allocated in
+/// the WebAssembly memory, by allocating them once and freeing them: the allocator keeps the
+/// freed block (wasm memory never shrinks) and the call's own allocations then come out of it.
+///
+/// # Errors
+/// A readable `Error` naming `what`, the size and the 4 GiB ceiling when the memory cannot
+/// grow that far.
+pub(crate) fn reserve_heap(n: usize, bytes_per_sample: usize, what: &str) -> WasmResult<()> {
+    let bytes = n
+        .checked_mul(bytes_per_sample)
+        .and_then(|b| b.checked_add(HEAP_SLACK));
+    let mut probe: Vec<u8> = Vec::new();
+    match bytes.map(|b| probe.try_reserve_exact(b)) {
+        Some(Ok(())) => Ok(()),
+        _ => {
+            let mib = |b: f64| b / (1u64 << 20) as f64;
+            let need = mib(n as f64 * bytes_per_sample as f64);
+            let now = mib((core::arch::wasm32::memory_size(0) as f64) * 65536.0);
+            Err(JsError::new(&format!(
+                "{what} has {n} samples, which need about {need:.0} MiB of WebAssembly memory with these options; the module cannot get that much (a wasm32 module addresses at most 4096 MiB, and {now:.0} MiB are in use or reserved now): split the log into shorter pieces"
+            )))
+        }
+    }
+}
 
 /// A kernel error as a JS `Error` with the Rust message.
 pub(crate) fn js_err(e: crate::Error) -> JsError {
@@ -60,12 +89,38 @@ fn tag(v: &JsValue) -> Option<String> {
 /// When `v` is none of these, when an Array element is not a number, or when it is longer
 /// than [`MAX_SAMPLES`].
 pub(crate) fn f64_vec(v: &JsValue, what: &str) -> WasmResult<Vec<f64>> {
+    f64_vec_for(v, what, 8, 0)
+}
+
+/// [`f64_vec`] for a call that will use `bytes_per_sample` bytes of wasm memory per sample in
+/// all (the copy's 8 included; see [`reserve_heap`]), with room for `spare` more values in the
+/// returned vector's capacity.
+///
+/// # Errors
+/// As [`f64_vec`] and [`reserve_heap`].
+pub(crate) fn f64_vec_for(
+    v: &JsValue,
+    what: &str,
+    bytes_per_sample: usize,
+    spare: usize,
+) -> WasmResult<Vec<f64>> {
+    let budget = |n: usize| -> WasmResult<Vec<f64>> {
+        check_len(n, what)?;
+        reserve_heap(n, bytes_per_sample.max(8), what)?;
+        let mut out = Vec::new();
+        out.try_reserve_exact(n + spare)
+            .map_err(|_| JsError::new(&format!("{what} has {n} samples: out of WebAssembly memory for its copy (split the log into shorter pieces)")))?;
+        Ok(out)
+    };
     let out = if ArrayBuffer::is_view(v) {
         match tag(v).as_deref() {
             Some("Float64Array") => {
                 let a = v.unchecked_ref::<Float64Array>();
-                check_len(a.length() as usize, what)?;
-                a.to_vec()
+                let n = a.length() as usize;
+                let mut out = budget(n)?;
+                out.resize(n, 0.0);
+                a.copy_to(&mut out);
+                out
             }
             Some(
                 "Float32Array" | "Int8Array" | "Uint8Array" | "Uint8ClampedArray" | "Int16Array"
@@ -75,9 +130,15 @@ pub(crate) fn f64_vec(v: &JsValue, what: &str) -> WasmResult<Vec<f64>> {
                 if Reflect::get(v, &JsValue::from_str("length")).ok() == Some(JsValue::from(0)) {
                     return Ok(Vec::new());
                 }
+                let n = Reflect::get(v, &JsValue::from_str("length"))
+                    .ok()
+                    .and_then(|l| l.as_f64())
+                    .unwrap_or(0.0) as usize;
+                let mut out = budget(n)?;
                 let a = Float64Array::new(v);
-                check_len(a.length() as usize, what)?;
-                a.to_vec()
+                out.resize(a.length() as usize, 0.0);
+                a.copy_to(&mut out);
+                out
             }
             _ => {
                 return Err(JsError::new(&format!(
@@ -89,8 +150,7 @@ pub(crate) fn f64_vec(v: &JsValue, what: &str) -> WasmResult<Vec<f64>> {
     } else if Array::is_array(v) {
         let a = v.unchecked_ref::<Array>();
         let n = a.length() as usize;
-        check_len(n, what)?;
-        let mut out = Vec::with_capacity(n);
+        let mut out = budget(n)?;
         for i in 0..a.length() {
             let x = a.get(i);
             match x.as_f64() {
@@ -116,7 +176,7 @@ pub(crate) fn f64_vec(v: &JsValue, what: &str) -> WasmResult<Vec<f64>> {
 fn check_len(n: usize, what: &str) -> WasmResult<()> {
     if n > MAX_SAMPLES {
         return Err(JsError::new(&format!(
-            "{what} has {n} samples; at most {MAX_SAMPLES} (2^25) are accepted per call: split the log"
+            "{what} has {n} samples; at most {MAX_SAMPLES} (2^28) are accepted per call: split the log"
         )));
     }
     Ok(())

@@ -1,12 +1,12 @@
 //! `estimateNoise` and `denoise`: the 1/f + white fit and the seed's thresholding pipeline.
 
 use super::allan::{arw_term, rate_unit, sample_rate as sample_rate_opt};
-use super::convert::{f64_array, f64_vec, js_err, options, set, strings, to_js, WasmResult};
+use super::convert::{f64_array, f64_vec_for, js_err, options, set, strings, to_js, WasmResult};
 use super::transform::{DEFAULT_LEVEL, DEFAULT_WAVELET};
 use crate::allan::RateUnit;
 use crate::denoise::{
-    denoise as denoise_kernel, estimate, DenoiseOptions, Detrend, EstimateOptions, Mode,
-    NoiseLevel, Preset, Transform,
+    denoise_owned, estimate_owned, DenoiseOptions, Detrend, EstimateOptions, Mode, NoiseLevel,
+    Preset, Transform,
 };
 use crate::noise::{FitOptions, Method};
 use crate::threshold::{Rule, ThresholdFn};
@@ -149,14 +149,34 @@ fn arw_options(
     }
 }
 
+/// Values of spare capacity given to the signal's copy: the packed bands of the periodized DWT
+/// hold up to one more value per level than the signal (see `crate::dwt::Dwt::packed_len`).
+const PACKED_SPARE: usize = 64;
+
+/// Bytes of wasm memory per sample a fit or a denoising with these options allocates at its
+/// peak, the signal's copy included (the returned array lives outside the wasm memory).
+/// The periodized DWT works in place: the copy, one scratch of n values. The other transforms
+/// hold separate bands: the symmetric DWT about three signal lengths beyond the copy, the SWT
+/// J + 1 bands of n values (2n with the symmetric mode) and its scratch.
+fn heap_per_sample(o: &EstimateOptions) -> usize {
+    match (o.transform, o.mode) {
+        (Transform::Dwt, Mode::Periodization) => 16,
+        (Transform::Dwt, Mode::Symmetric) => 40,
+        (Transform::Swt, mode) => {
+            let per_band = if mode == Mode::Symmetric { 16 } else { 8 };
+            8 + per_band * (o.level.min(64) + 4)
+        }
+    }
+}
+
 /// Fits the 1/f + white noise model; see `index.d.ts` for the result's shape.
 #[wasm_bindgen(js_name = estimateNoise)]
 pub fn estimate_noise(signal: JsValue, opts: JsValue) -> WasmResult<JsValue> {
     let o = options::<EstimateOpts>(opts, "estimateNoise")?;
     let arw = arw_options(o.sample_rate, o.unit.as_deref(), "estimateNoise")?;
     let o = o.into_rust()?;
-    let x = f64_vec(&signal, "signal")?;
-    let e = estimate(&x, &o).map_err(js_err)?;
+    let x = f64_vec_for(&signal, "signal", heap_per_sample(&o), PACKED_SPARE)?;
+    let e = estimate_owned(x, &o).map_err(js_err)?;
     let out = to_js(&e)?;
     if let Some((fs, unit)) = arw {
         let obj = out.unchecked_ref::<Object>();
@@ -171,9 +191,13 @@ pub fn denoise(signal: JsValue, opts: JsValue) -> WasmResult<Object> {
     let o = options::<DenoiseOpts>(opts, "denoise")?;
     let arw = arw_options(o.sample_rate, o.unit.as_deref(), "denoise")?;
     let o = o.into_rust()?;
-    let x = f64_vec(&signal, "signal")?;
-    let d = denoise_kernel(&x, &o).map_err(js_err)?;
-    drop(x);
+    let x = f64_vec_for(
+        &signal,
+        "signal",
+        heap_per_sample(&o.estimate),
+        PACKED_SPARE,
+    )?;
+    let d = denoise_owned(x, &o).map_err(js_err)?;
     // Built by hand: serializing the signal through serde would make a JS Array of numbers.
     let obj = Object::new();
     set(&obj, "signal", &f64_array(&d.signal))?;
