@@ -23,11 +23,19 @@ const CASES: u32 = if cfg!(target_arch = "wasm32") {
     256
 };
 
+/// A fixed seed, so that a CI run is repeatable; `PROPTEST_RNG_SEED=<u64>` explores others.
 fn config(cases: u32) -> ProptestConfig {
+    let default = ProptestConfig::default();
+    let rng_seed = if std::env::var_os("PROPTEST_RNG_SEED").is_some() {
+        default.rng_seed
+    } else {
+        proptest::test_runner::RngSeed::Fixed(20_261_215)
+    };
     ProptestConfig {
         cases,
         failure_persistence: None,
-        ..ProptestConfig::default()
+        rng_seed,
+        ..default
     }
 }
 
@@ -90,7 +98,9 @@ proptest! {
             prop_assert_eq!(band, vec![ya, f.apply(b, t)]);
         }
         let s = ThresholdFn::Soft;
-        prop_assert!((s.apply(a, t) - s.apply(b, t)).abs() <= (a - b).abs() * (1.0 + 1e-15));
+        // Up to the rounding of |a| − t and |b| − t (half an ulp of each).
+        let rounding = f64::EPSILON * a.abs().max(b.abs());
+        prop_assert!((s.apply(a, t) - s.apply(b, t)).abs() <= (a - b).abs() * (1.0 + 1e-15) + rounding);
         // Soft is |a| − t when |a| > t, else 0.
         let want = (a.abs() - t).max(0.0);
         prop_assert!((s.apply(a, t).abs() - want).abs() <= 1e-9 * a.abs().max(1.0));

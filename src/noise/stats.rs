@@ -40,13 +40,32 @@ impl ScaleStat {
 /// one-pass sum (scale = running max |x|).
 fn sum_of_squares(x: &[f64]) -> f64 {
     // Plain summation is safe when every |x| lies in [2^-500, 2^500] or is 0 and the count
-    // cannot overflow the sum.
+    // cannot overflow the sum. One pass sums in 8 lanes (which vectorises, and rounds no worse
+    // than one running sum) and checks that range on the way.
     const BIG: f64 = 3.273_390_607_896_142e150; // 2^500
     const SMALL: f64 = 3.054_936_363_499_605e-151; // 2^-500
-    if x.iter()
-        .all(|v| v.abs() <= BIG && (v.abs() >= SMALL || *v == 0.0))
-    {
-        return x.iter().map(|v| v * v).sum();
+    const LANES: usize = 8;
+    let mut acc = [0.0f64; LANES];
+    let mut unsafe_range = false;
+    let chunks = x.chunks_exact(LANES);
+    let tail = chunks.remainder();
+    let out_of_range = |v: f64| {
+        let a = v.abs();
+        a.is_nan() | (a > BIG) | ((a < SMALL) & (a != 0.0))
+    };
+    for c in chunks {
+        for i in 0..LANES {
+            unsafe_range |= out_of_range(c[i]);
+            acc[i] += c[i] * c[i];
+        }
+    }
+    for (i, &v) in tail.iter().enumerate() {
+        unsafe_range |= out_of_range(v);
+        acc[i] += v * v;
+    }
+    if !unsafe_range {
+        let (a, b) = acc.split_at(LANES / 2);
+        return a.iter().zip(b).map(|(p, q)| p + q).sum();
     }
     let mut scale = 0.0f64;
     let mut ssq = 1.0f64;

@@ -112,8 +112,17 @@ impl ThresholdFn {
 
     /// Applies η_t to every coefficient of `band` in place.
     pub fn apply_band(&self, band: &mut [f64], t: f64) {
-        for w in band.iter_mut() {
-            *w = self.apply(*w, t);
+        // One loop per function, so that each is a branch-free loop the compiler vectorises.
+        match self {
+            ThresholdFn::Soft => band
+                .iter_mut()
+                .for_each(|w| *w = ThresholdFn::Soft.apply(*w, t)),
+            ThresholdFn::Hard => band
+                .iter_mut()
+                .for_each(|w| *w = ThresholdFn::Hard.apply(*w, t)),
+            ThresholdFn::Garrote => band
+                .iter_mut()
+                .for_each(|w| *w = ThresholdFn::Garrote.apply(*w, t)),
         }
     }
 }
