@@ -31,23 +31,27 @@ pub(crate) fn exponent(x: &[f64]) -> i32 {
 /// As [`crate::error::check_signal`].
 pub(crate) fn checked_exponent(x: &[f64]) -> crate::Result<i32> {
     const LANES: usize = 8;
-    // Lane-wise maxima and one "bad" flag (NaN, ±∞ or above the limit) vectorise.
+    // Lane-wise maxima of |x| and lane-wise sums of x · 0, which are NaN exactly when a sample
+    // is NaN or infinite: selects and adds only, so the loop vectorises.
     let mut max = [0.0f64; LANES];
-    let mut bad = false;
+    let mut zero = [0.0f64; LANES];
+    let mut lane = |i: usize, v: f64| {
+        let a = v.abs();
+        max[i] = if a > max[i] { a } else { max[i] };
+        zero[i] += v * 0.0;
+    };
     let chunks = x.chunks_exact(LANES);
     let tail = chunks.remainder();
     for c in chunks {
-        for i in 0..LANES {
-            let a = c[i].abs();
-            bad |= a.is_nan() | (a > crate::error::MAX_MAGNITUDE);
-            max[i] = if a > max[i] { a } else { max[i] };
+        for (i, &v) in c.iter().enumerate() {
+            lane(i, v);
         }
     }
-    for &v in tail {
-        let a = v.abs();
-        bad |= a.is_nan() | (a > crate::error::MAX_MAGNITUDE);
-        max[0] = if a > max[0] { a } else { max[0] };
+    for (i, &v) in tail.iter().enumerate() {
+        lane(i, v);
     }
+    let bad =
+        zero.iter().any(|z| z.is_nan()) || max.iter().any(|&m| m > crate::error::MAX_MAGNITUDE);
     if bad || x.is_empty() {
         crate::error::check_signal(x)?;
     }

@@ -45,27 +45,37 @@ fn sum_of_squares(x: &[f64]) -> f64 {
     const BIG: f64 = 3.273_390_607_896_142e150; // 2^500
     const SMALL: f64 = 3.054_936_363_499_605e-151; // 2^-500
     const LANES: usize = 8;
+    // Lane-wise sums, maxima and minima of the non-zero |x| (selects, no branches): the loop
+    // vectorises. A NaN makes the sum NaN and is sent to the careful loop below.
     let mut acc = [0.0f64; LANES];
-    let mut unsafe_range = false;
+    let mut hi = [0.0f64; LANES];
+    let mut lo = [BIG; LANES];
+    let mut lane = |i: usize, v: f64| {
+        let a = v.abs();
+        acc[i] += v * v;
+        hi[i] = if a > hi[i] { a } else { hi[i] };
+        let nz = if a == 0.0 { BIG } else { a };
+        lo[i] = if nz < lo[i] { nz } else { lo[i] };
+    };
     let chunks = x.chunks_exact(LANES);
     let tail = chunks.remainder();
-    let out_of_range = |v: f64| {
-        let a = v.abs();
-        a.is_nan() | (a > BIG) | ((a < SMALL) & (a != 0.0))
-    };
     for c in chunks {
-        for i in 0..LANES {
-            unsafe_range |= out_of_range(c[i]);
-            acc[i] += c[i] * c[i];
+        for (i, &v) in c.iter().enumerate() {
+            lane(i, v);
         }
     }
     for (i, &v) in tail.iter().enumerate() {
-        unsafe_range |= out_of_range(v);
-        acc[i] += v * v;
+        lane(i, v);
     }
-    if !unsafe_range {
-        let (a, b) = acc.split_at(LANES / 2);
-        return a.iter().zip(b).map(|(p, q)| p + q).sum();
+    let sum: f64 = acc[..LANES / 2]
+        .iter()
+        .zip(&acc[LANES / 2..])
+        .map(|(p, q)| p + q)
+        .sum();
+    let max = hi.iter().copied().fold(0.0, f64::max);
+    let min = lo.iter().copied().fold(BIG, f64::min);
+    if !sum.is_nan() && max <= BIG && min >= SMALL {
+        return sum;
     }
     let mut scale = 0.0f64;
     let mut ssq = 1.0f64;
