@@ -5,6 +5,7 @@
 import initGlue, * as glue from './gyrowave.js';
 
 let ready = false;
+let exports = null;
 
 function ensure() {
   if (!ready) {
@@ -22,7 +23,7 @@ function ensure() {
  */
 export async function init(input) {
   if (ready) return;
-  await initGlue({ module_or_path: input ?? new URL('./gyrowave_bg.wasm', import.meta.url) });
+  exports = await initGlue({ module_or_path: input ?? new URL('./gyrowave_bg.wasm', import.meta.url) });
   ready = true;
 }
 
@@ -32,13 +33,21 @@ export async function init(input) {
  */
 export function initSync(bytes) {
   if (ready) return;
-  glue.initSync({ module: bytes });
+  exports = glue.initSync({ module: bytes });
   ready = true;
 }
 
 /** True once `init` or `initSync` has run. */
 export function isInitialised() {
   return ready;
+}
+
+/**
+ * The size of the module's WebAssembly memory in bytes (0 before initialisation). It grows to
+ * the largest call's needs and never shrinks (at most 4 GiB); freed memory is reused.
+ */
+export function memoryBytes() {
+  return exports?.memory?.buffer?.byteLength ?? 0;
 }
 
 const call = (name, args) => {

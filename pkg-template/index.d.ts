@@ -280,6 +280,14 @@ export function initSync(bytes: BufferSource | WebAssembly.Module): void;
 /** True once the module is initialised. */
 export function isInitialised(): boolean;
 
+/**
+ * The size of the module's WebAssembly memory in bytes (0 before initialisation). It grows to
+ * what the largest call so far needed and never shrinks; freed memory is reused by later calls.
+ * A wasm32 module addresses at most 4 GiB: a call that would need more throws an `Error`
+ * before allocating ("... need about N MiB of WebAssembly memory ...").
+ */
+export function memoryBytes(): number;
+
 /** A column by 0-based index (a number) or by header name (a string; a string of digits that
  * is no header name is an index, as on the command line). */
 export type ColumnRef = number | string;

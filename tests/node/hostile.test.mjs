@@ -42,6 +42,7 @@ const valid = {
   init: async () => g.init(),
   initSync: () => g.initSync(new Uint8Array(0)),
   isInitialised: () => assert.equal(g.isInitialised(), true),
+  memoryBytes: () => assert.ok(g.memoryBytes() >= 65536),
 };
 
 /** A Float64Array whose buffer has been transferred away (length 0, detached). */
