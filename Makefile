@@ -2,7 +2,7 @@
 SHELL := /bin/bash
 export PATH := $(HOME)/.cargo/bin:$(CURDIR)/.tools/node_modules/.bin:$(PATH)
 
-.PHONY: setup demo test test-native test-wasm test-node test-e2e test-fuzz lint bench pkg www serve
+.PHONY: setup demo test test-native test-wasm test-node test-e2e test-fuzz lint bench bench-criterion pkg www serve
 
 ## Install the toolchain pieces (Rust wasm target, wasm-pack, wasm-bindgen-cli, npm tools, Chromium,
 ## cargo-fuzz). Idempotent.
@@ -52,10 +52,15 @@ test-e2e: setup www
 test-native:
 	bash scripts/count-tests.sh native cargo test --release
 
-## Benchmarks (criterion, natively) beside PyWavelets timed in the same run.
-bench:
+## The benchmark table: denoise natively, as wasm through the npm package in Node, and with
+## PyWavelets, in one run on this machine (times, Msamples/s, ratios, share of the measured
+## peak, memory). The README's Performance section shows its latest output.
+bench: pkg
+	bash scripts/setup.sh python
+	node benches/node-bench.mjs
+
+## The criterion benchmarks of the kernels (benches/pipeline.rs) and benches/compare.py.
+bench-criterion:
 	bash scripts/setup.sh python
 	cargo bench --bench pipeline
 	.venv/bin/python benches/compare.py
-	$(MAKE) pkg
-	node benches/node-bench.mjs

@@ -1,15 +1,20 @@
-// Throughput of `denoise` (db10, J = 5, fractal rule, soft: the seed's pipeline) through the
-// npm package in Node, beside the native crate and, where Python + PyWavelets are present,
-// PyWavelets' equivalent pipeline, all timed in the same run as the best of several
-// wall-clock runs. Not a test: it prints a table (and --json prints JSON).
+// `make bench`: one table of the seed pipeline (denoise: db10, J = 5, fractal rule, soft) on
+// the same machine in one run: gyrowave native (examples/denoise_throughput.rs), gyrowave wasm
+// through the npm package in Node (pkg/), and PyWavelets' equivalent pipeline when a Python
+// with PyWavelets is present (.venv from `bash scripts/setup.sh python`). Not a test.
 //
 //   bash scripts/build-pkg.sh && node benches/node-bench.mjs [--no-native] [--no-python] [--json]
 //
-// PyWavelets' pipeline (as benches/compare.py): wavedec(x, 'db10', 'periodization', 5),
-// pywt.threshold(soft) per detail band, waverec. It fits no model; gyrowave's figure includes
-// the maximum-likelihood fit (microseconds next to the transform).
+// Columns: best-of-k wall time of one denoise (and of the transform alone: decompose +
+// reconstruct), Msamples/s, the ratio to PyWavelets, the multiply-add rate of the transform
+// against the machine's measured peak (an AVX2 + FMA register loop), and the memory the call
+// needs beyond its input, measured in a fresh process per engine and size (peak resident set
+// minus the resident set just before the call; for wasm also the module's memory).
+//
+// PyWavelets' pipeline: wavedec(x, 'db10', 'periodization', 5), pywt.threshold(soft) per
+// detail band, waverec. It fits no model; gyrowave's figure includes the maximum-likelihood fit.
 import { spawnSync } from 'node:child_process';
-import { existsSync } from 'node:fs';
+import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import os from 'node:os';
 
@@ -19,12 +24,49 @@ const SIZES = [
   [1 << 20, '2^20'],
   [7_200_000, '7.2M'],
 ];
+// Multiply-adds per sample of a J = 5, 20-tap decompose + reconstruct: 2 filters × 20 taps per
+// output pair, n/2 + n/4 + ... outputs each way, i.e. 2 × 20 × (1 − 2^−5) × n.
+const MADDS_PER_SAMPLE = 2 * 20 * (1 - 2 ** -5);
 
 if (!existsSync(new URL('../pkg/node.js', import.meta.url))) {
   console.error('node-bench: pkg/ is missing; run bash scripts/build-pkg.sh first');
   process.exit(1);
 }
-const { denoise, synthesize, wavedec, waverec, version } = await import('../pkg/node.js');
+const g = await import('../pkg/node.js');
+
+// A fresh process for each memory probe, so that earlier runs do not raise the peak.
+if (process.argv[2] === '--memory-probe') {
+  const n = Number(process.argv[3]);
+  // Warm up on a short signal first, so that compiling the module's hot code is not counted.
+  const w = lcg(1 << 16);
+  for (let i = 0; i < 5; i++) g.denoise(w);
+  const x = lcg(n);
+  const rss = statusBytes('VmRSS');
+  const wasm0 = g.memoryBytes();
+  const out = g.denoise(x);
+  console.log(JSON.stringify({ n, extraBytes: statusBytes('VmHWM') - rss, wasmGrowth: g.memoryBytes() - wasm0, len: out.signal.length }));
+  process.exit(0);
+}
+
+function lcg(n) {
+  const x = new Float64Array(n);
+  let s = 12345;
+  for (let i = 0; i < n; i++) {
+    s = (Math.imul(s, 1103515245) + 12345) >>> 0;
+    x[i] = Math.sin(i * 1e-5) + (s / 2 ** 32 - 0.5);
+  }
+  return x;
+}
+
+function statusBytes(field) {
+  try {
+    const s = readFileSync('/proc/self/status', 'utf8');
+    const m = new RegExp(`^${field}:\\s+(\\d+) kB`, 'm').exec(s);
+    return m ? Number(m[1]) * 1024 : 0;
+  } catch {
+    return 0;
+  }
+}
 
 function best(fn, repeat) {
   let b = Infinity;
@@ -36,27 +78,47 @@ function best(fn, repeat) {
   return b;
 }
 
+const jsonLines = (out) =>
+  out
+    .trim()
+    .split('\n')
+    .filter((l) => l.startsWith('{'))
+    .map((l) => JSON.parse(l));
+
 const rows = [];
 for (const [n, label] of SIZES) {
-  const x = synthesize({ length: n, gamma: 1, q: 1, sigmaW2: 1, seed: 1 });
+  const x = g.synthesize({ length: n, gamma: 1, q: 1, sigmaW2: 1, seed: 1 });
   const repeat = n <= 2_000_000 ? 7 : 3;
-  denoise(x); // warm-up: compiles the hot paths, grows the wasm memory once
-  const tDenoise = best(() => denoise(x), repeat);
-  const tRoundTrip = best(() => waverec(wavedec(x), { length: n }), repeat);
-  rows.push({ n, label, repeat, wasmDenoise: tDenoise, wasmWavedecWaverec: tRoundTrip });
+  g.denoise(x); // warm-up: compiles the hot paths, grows the wasm memory once
+  const row = { n, label, repeat, wasm: {}, native: {}, pywt: {} };
+  row.wasm.denoise = best(() => g.denoise(x), repeat);
+  row.wasm.transform = best(() => g.waverec(g.wavedec(x), { length: n }), repeat);
+  const probe = spawnSync(process.execPath, [fileURLToPath(import.meta.url), '--memory-probe', String(n)], { encoding: 'utf8' });
+  const m = jsonLines(probe.stdout ?? '')[0];
+  if (m) Object.assign(row.wasm, { extraBytes: m.extraBytes, wasmGrowth: m.wasmGrowth });
+  rows.push(row);
 }
+// The wasm transform row goes through wavedec/waverec, which return the bands as JS arrays;
+// its time includes those copies (the denoise path does not make them).
 
+let peak = null;
 if (!args.has('--no-native')) {
-  const r = spawnSync('cargo', ['run', '--release', '--quiet', '--example', 'denoise_throughput', '--', ...SIZES.map(([n]) => String(n))], {
+  const sizes = SIZES.map(([n]) => String(n));
+  const r = spawnSync('cargo', ['run', '--release', '--quiet', '--example', 'denoise_throughput', '--', ...sizes, '--peak'], {
     cwd: root,
     encoding: 'utf8',
     stdio: ['ignore', 'pipe', 'inherit'],
   });
   if (r.status === 0) {
-    for (const line of r.stdout.trim().split('\n')) {
-      const j = JSON.parse(line);
+    for (const j of jsonLines(r.stdout)) {
+      if (j.peakMaddsPerSecond) peak = j;
       const row = rows.find((x) => x.n === j.n);
-      if (row) row.nativeDenoise = j.seconds;
+      if (row) Object.assign(row.native, { denoise: j.seconds, transform: j.transformSeconds });
+    }
+    for (const row of rows) {
+      const mem = spawnSync(`${root}/target/release/examples/denoise_throughput`, ['--memory', String(row.n)], { encoding: 'utf8' });
+      const j = jsonLines(mem.stdout ?? '')[0];
+      if (j) row.native.extraBytes = j.extraBytes;
     }
   } else {
     console.error('node-bench: the native example failed; native figures left out');
@@ -64,7 +126,7 @@ if (!args.has('--no-native')) {
 }
 
 const PY = `
-import json, math, sys, time
+import json, math, re, sys, time
 import numpy as np, pywt
 def best(fn, rep):
     b = math.inf
@@ -76,56 +138,76 @@ def pipeline(x):
     f = math.sqrt(2 * math.log(len(x)))
     out = [c[0]] + [pywt.threshold(d, 0.5 * f * np.std(d), mode="soft") for d in c[1:]]
     return pywt.waverec(out, "db10", mode="periodization")
-rng = np.random.default_rng(1)
-for n in map(int, sys.argv[1:]):
-    x = rng.standard_normal(n)
-    rep = 7 if n <= 2_000_000 else 3
-    pipeline(x)
-    print(json.dumps({"n": n, "seconds": best(lambda: pipeline(x), rep), "pywt": pywt.__version__}))
+def transform(x):
+    return pywt.waverec(pywt.wavedec(x, "db10", mode="periodization", level=5), "db10", mode="periodization")
+def status(field):
+    m = re.search(field + r":\\s+(\\d+) kB", open("/proc/self/status").read())
+    return int(m.group(1)) * 1024 if m else 0
+if sys.argv[1] == "memory":
+    n = int(sys.argv[2])
+    x = np.sin(np.arange(n) * 1e-5) + np.random.default_rng(1).uniform(-0.5, 0.5, n)
+    rss = status("VmRSS"); y = pipeline(x)
+    print(json.dumps({"n": n, "extraBytes": status("VmHWM") - rss}))
+else:
+    rng = np.random.default_rng(1)
+    for n in map(int, sys.argv[2:]):
+        x = rng.standard_normal(n)
+        rep = 7 if n <= 2_000_000 else 3
+        pipeline(x)
+        print(json.dumps({"n": n, "seconds": best(lambda: pipeline(x), rep), "transformSeconds": best(lambda: transform(x), rep), "pywt": pywt.__version__, "numpy": np.__version__}))
 `;
-let pywtVersion = null;
+let pyVersions = null;
 if (!args.has('--no-python')) {
-  const pythons = [`${root}/.venv/bin/python`, 'python3'];
-  for (const py of pythons) {
+  for (const py of [`${root}/.venv/bin/python`, 'python3']) {
     if (py.includes('/') && !existsSync(py)) continue;
-    const r = spawnSync(py, ['-c', PY, ...SIZES.map(([n]) => String(n))], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+    const r = spawnSync(py, ['-c', PY, 'time', ...SIZES.map(([n]) => String(n))], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
     if (r.status !== 0) continue;
-    for (const line of r.stdout.trim().split('\n')) {
-      const j = JSON.parse(line);
-      pywtVersion = j.pywt;
+    for (const j of jsonLines(r.stdout)) {
+      pyVersions = `PyWavelets ${j.pywt}, numpy ${j.numpy}`;
       const row = rows.find((x) => x.n === j.n);
-      if (row) row.pywtPipeline = j.seconds;
+      if (row) Object.assign(row.pywt, { denoise: j.seconds, transform: j.transformSeconds });
+    }
+    for (const row of rows) {
+      const m = spawnSync(py, ['-c', PY, 'memory', String(row.n)], { encoding: 'utf8' });
+      const j = jsonLines(m.stdout ?? '')[0];
+      if (j) row.pywt.extraBytes = j.extraBytes;
     }
     break;
   }
-  if (!pywtVersion) console.error('node-bench: no Python with PyWavelets (bash scripts/setup.sh python); its column is left out');
+  if (!pyVersions) console.error('node-bench: no Python with PyWavelets (bash scripts/setup.sh python); its rows are left out');
 }
 
 const cpu = os.cpus()[0]?.model ?? 'unknown CPU';
+const machine = `${cpu}, ${os.cpus().length} cores, ${os.platform()} ${os.arch()}, Node ${process.version}, gyrowave ${g.version()}${pyVersions ? `, ${pyVersions}` : ''}`;
 if (args.has('--json')) {
-  console.log(JSON.stringify({ gyrowave: version(), node: process.version, cpu, cores: os.cpus().length, pywt: pywtVersion, rows }, null, 2));
+  console.log(JSON.stringify({ machine, madsPerSample: MADDS_PER_SAMPLE, peak, rows }, null, 2));
 } else {
   const ms = (s) => (s === undefined ? '—' : (s * 1e3).toFixed(1));
   const rate = (n, s) => (s === undefined ? '—' : (n / s / 1e6).toFixed(1));
   const ratio = (a, b) => (a === undefined || b === undefined ? '—' : (a / b).toFixed(2));
-  console.log(`gyrowave ${version()}, Node ${process.version}, ${cpu}, ${os.cpus().length} cores${pywtVersion ? `, PyWavelets ${pywtVersion}` : ''}`);
-  console.log('denoise = db10, J = 5, fractal rule, soft threshold; best of 7 (2^20) or 3 (7.2M) runs');
+  const gmadds = (n, s) => (s === undefined ? '—' : ((MADDS_PER_SAMPLE * n) / s / 1e9).toFixed(2));
+  const ofPeak = (n, s) => (s === undefined || !peak ? '—' : `${((100 * (MADDS_PER_SAMPLE * n)) / s / peak.peakMaddsPerSecond).toFixed(1)} %`);
+  const mem = (b, n) => (b === undefined ? '—' : `${(b / 2 ** 20).toFixed(0)} MiB (${(b / (8 * n)).toFixed(2)}×)`);
+  console.log(machine);
+  console.log(`denoise = db10, J = 5, fractal rule (PyWavelets: a fixed soft threshold per band), best of 7 (2^20) or 3 (7.2M) runs`);
+  if (peak) console.log(`measured peak: ${(peak.peakMaddsPerSecond / 1e9).toFixed(1)} G multiply-adds/s (${peak.peakKind}, one core); the transform is ${MADDS_PER_SAMPLE.toFixed(2)} multiply-adds per sample`);
   console.log('');
-  const head = ['size', 'wasm ms', 'wasm Ms/s', 'native ms', 'native Ms/s', 'wasm/native', 'PyWavelets ms', 'wasm/PyWavelets', 'wasm dec+rec ms'];
-  const table = rows.map((r) => [
-    r.label,
-    ms(r.wasmDenoise),
-    rate(r.n, r.wasmDenoise),
-    ms(r.nativeDenoise),
-    rate(r.n, r.nativeDenoise),
-    ratio(r.wasmDenoise, r.nativeDenoise),
-    ms(r.pywtPipeline),
-    ratio(r.wasmDenoise, r.pywtPipeline),
-    ms(r.wasmWavedecWaverec),
-  ]);
+  const head = ['size', 'engine', 'denoise ms', 'Msamples/s', 'vs PyWavelets', 'dec+rec ms', 'dec+rec G madd/s', 'of peak', 'memory beyond input'];
+  const table = [];
+  for (const r of rows) {
+    const p = r.pywt.denoise;
+    table.push([r.label, 'native', ms(r.native.denoise), rate(r.n, r.native.denoise), ratio(r.native.denoise, p), ms(r.native.transform), gmadds(r.n, r.native.transform), ofPeak(r.n, r.native.transform), mem(r.native.extraBytes, r.n)]);
+    table.push([r.label, 'wasm (Node)', ms(r.wasm.denoise), rate(r.n, r.wasm.denoise), ratio(r.wasm.denoise, p), ms(r.wasm.transform), gmadds(r.n, r.wasm.transform), ofPeak(r.n, r.wasm.transform), mem(r.wasm.extraBytes, r.n)]);
+    table.push([r.label, 'PyWavelets', ms(p), rate(r.n, p), p === undefined ? '—' : '1.00', ms(r.pywt.transform), gmadds(r.n, r.pywt.transform), ofPeak(r.n, r.pywt.transform), mem(r.pywt.extraBytes, r.n)]);
+  }
   const w = head.map((h, j) => Math.max(h.length, ...table.map((t) => t[j].length)));
-  const line = (c) => c.map((x, j) => x.padStart(w[j])).join('  ');
+  const line = (c) => c.map((x, j) => (j < 2 ? x.padEnd(w[j]) : x.padStart(w[j]))).join('  ');
   console.log(line(head));
   for (const t of table) console.log(line(t));
-  console.log('\nratios are time / time: below 1 means the wasm package is faster.');
+  console.log('');
+  console.log('vs PyWavelets = time / PyWavelets time (below 1: faster). Memory: peak resident set beyond the');
+  console.log("input's, one denoise in a fresh process (the returned array included: 1.00× of it is the output).");
+  const growth = rows.map((r) => (r.wasm.wasmGrowth === undefined ? null : `${r.label}: ${(r.wasm.wasmGrowth / (8 * r.n)).toFixed(2)}× the input`)).filter(Boolean);
+  if (growth.length) console.log(`wasm memory grown by the call: ${growth.join(', ')} (the copy, reused as the output, + one scratch).`);
+  console.log('wasm has no FMA and 2-lane vectors: its ceiling is about 1/4 of the native peak above.');
 }
