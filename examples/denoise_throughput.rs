@@ -151,7 +151,11 @@ fn main() {
             "--peak" => peak(),
             "--memory" => {
                 i += 1;
-                memory(args.get(i).and_then(|a| a.parse().ok()).expect("--memory N"));
+                memory(
+                    args.get(i)
+                        .and_then(|a| a.parse().ok())
+                        .expect("--memory N"),
+                );
             }
             a => throughput(a.parse().expect("a sample count, --peak or --memory N")),
         }
