@@ -15,6 +15,7 @@
 //                                                   in this build (they are not bound yet)
 
 import * as gw from 'gyrowave/core';
+import { fitScales } from './config.js';
 
 export const has = { allan: false };
 
@@ -102,19 +103,43 @@ export function synthesize({ length, gamma, q, sigmaW2, bias = 0, seed }) {
 }
 
 /**
- * The seed's pipeline on one axis: { signal: Float64Array, model|null, thresholds, warnings }.
- * `model` (rule fractal) is the package's NoiseEstimate: { beta, gamma, sigma2, sigmaW2,
- * logLikelihood, iterations, converged, boundary, warnings, scales: [{ m, count, variance,
- * modelVariance, threshold, used }], method }.
+ * The options the page passes to the package's `denoise` for its configuration `o` (a use
+ * case's preset, if any, and every option of the Advanced disclosure on top of it). This
+ * object goes into the JSON report as it is, so the report says which call made the result.
  */
-export function denoise(signal, { wavelet, level, threshold, rule, detrend }) {
-  const r = gw.denoise(signal, { wavelet, level, threshold, rule, detrend });
+export function denoiseOptions(o) {
+  const d = {};
+  if (o.preset) d.preset = o.preset;
+  Object.assign(d, {
+    wavelet: o.wavelet, level: o.level, threshold: o.threshold, rule: o.rule, transform: o.transform,
+    mode: o.mode, robust: o.robust, noiseLevel: o.noiseLevel, detrend: o.detrend,
+  });
+  const scales = fitScales(o.preset, o.level);
+  if (scales) d.scales = scales;
+  return d;
+}
+
+/** The `estimateNoise` options that go with `denoiseOptions(o)` (same transform and fit). */
+export function estimateOptions(o) {
+  const { wavelet, level, transform, mode, robust, detrend, scales } = denoiseOptions(o);
+  return scales ? { wavelet, level, transform, mode, robust, detrend, scales } : { wavelet, level, transform, mode, robust, detrend };
+}
+
+/**
+ * One axis through the package's `denoise`: { signal: Float64Array, model|null, thresholds,
+ * warnings }. `model` is the package's NoiseEstimate: { beta, gamma, sigma2, sigmaW2,
+ * logLikelihood, iterations, converged, boundary, warnings, scales: [{ m, count, variance,
+ * modelVariance, threshold, used, robustVariance }], method }, or null for a rule that fits
+ * none (universal, level-mad; sure and bayes unless noiseLevel is 'model').
+ */
+export function denoise(signal, o) {
+  const r = gw.denoise(signal, denoiseOptions(o));
   return { signal: r.signal, model: r.model ?? null, thresholds: Array.from(r.thresholds), warnings: Array.from(r.warnings ?? []) };
 }
 
-/** The noise model alone (shown for rules other than fractal too). */
-export function estimateNoise(signal, { wavelet, level, detrend }) {
-  return gw.estimateNoise(signal, { wavelet, level, detrend });
+/** The noise model alone, with the same transform (shown for rules without a model). */
+export function estimateNoise(signal, o) {
+  return gw.estimateNoise(signal, estimateOptions(o));
 }
 
 /** Overlapping Allan deviation { tau, adev, error, count } on the package's default τ grid. */

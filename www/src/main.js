@@ -3,6 +3,7 @@
 
 import { SignalPlot, waveletVariancePlot, allanPlot } from './plots.js';
 import { fmt, exact } from './shared.js';
+import { ADVANCED, USE_CASES, DEFAULT_USE_CASE, useCase, useCaseOptions } from './config.js';
 
 const $ = (id) => document.getElementById(id);
 const el = (tag, attrs = {}, ...children) => {
@@ -18,7 +19,12 @@ const el = (tag, attrs = {}, ...children) => {
   return e;
 };
 
-const DEFAULTS = { wavelet: 'db10', level: 5, threshold: 'soft', rule: 'fractal', detrend: 'none', unit: 'deg/s' };
+// The options kept in localStorage (element id = key). `useCase` fills in `wavelet` and the
+// Advanced options (config.js); the user can override them.
+const DEFAULTS = {
+  useCase: DEFAULT_USE_CASE, wavelet: 'db10', detrend: 'none', unit: 'deg/s',
+  ...useCaseOptions(useCase(DEFAULT_USE_CASE), 0),
+};
 const STORE_KEY = 'gyrowave.options.v1';
 const params = new URLSearchParams(location.search);
 // Largest file the page reads: the bytes, their copy in wasm memory, the parsed columns and
@@ -135,30 +141,78 @@ function clearError() {
 
 // ---------------------------------------------------------------- options
 
+/** The value of an option's control (level a number, robust a boolean). */
+function readOption(k) {
+  const v = $(k).value;
+  if (k === 'level') return Number(v);
+  if (k === 'robust') return v === 'true';
+  return v;
+}
+
+function writeOption(k, v) {
+  const input = $(k);
+  if (input.tagName === 'SELECT' && ![...input.options].some((op) => op.value === String(v))) {
+    if (k === 'useCase') return; // a use case this page no longer offers: keep the default
+    input.append(el('option', { value: String(v), text: String(v) }));
+  }
+  input.value = String(v);
+}
+
 function loadOptions() {
+  $('useCase').replaceChildren(...USE_CASES.map((u) => el('option', { value: u.id, text: u.label })));
   let saved = {};
   try { saved = JSON.parse(localStorage.getItem(STORE_KEY) || '{}') || {}; } catch { saved = {}; }
+  if (typeof saved !== 'object' || Array.isArray(saved)) saved = {};
   const o = { ...DEFAULTS, ...saved };
-  for (const k of Object.keys(DEFAULTS)) {
-    const input = $(k);
-    if (input.tagName === 'SELECT' && ![...input.options].some((op) => op.value === String(o[k]))) {
-      input.append(el('option', { value: String(o[k]), text: String(o[k]) }));
-    }
-    input.value = String(o[k]);
-  }
+  for (const k of Object.keys(DEFAULTS)) writeOption(k, o[k]);
+  showUseCase();
 }
 
 function saveOptions() {
   const o = {};
-  for (const k of Object.keys(DEFAULTS)) o[k] = k === 'level' ? Number($(k).value) : $(k).value;
+  for (const k of Object.keys(DEFAULTS)) o[k] = readOption(k);
   try { localStorage.setItem(STORE_KEY, JSON.stringify(o)); } catch { /* storage off: nothing remembered */ }
 }
+
+/** The use case's values for this log (its "largest level" needs the log's length). */
+const caseValues = (u, rows = app.loaded ? app.loaded.rows : 0) => ({ wavelet: 'db10', ...useCaseOptions(u, rows) });
+
+/** The options that differ from what the chosen use case sets: [[key, value], ...]. */
+function changedOptions() {
+  const want = caseValues(useCase($('useCase').value));
+  return Object.keys(want).filter((k) => readOption(k) !== want[k]).map((k) => [k, readOption(k)]);
+}
+
+/** Fills in the use case's values (the user's wavelet choice included). */
+function applyUseCase() {
+  const want = caseValues(useCase($('useCase').value));
+  for (const [k, v] of Object.entries(want)) writeOption(k, v);
+  saveOptions();
+  showUseCase();
+}
+
+/** The explanation next to the use case, and what the user changed from it. */
+function showUseCase() {
+  const u = useCase($('useCase').value);
+  $('use-case-explain').textContent = u.explain;
+  const changed = changedOptions();
+  const p = $('use-case-changes');
+  p.hidden = changed.length === 0;
+  p.replaceChildren(...(changed.length ? [
+    `Changed from the use case: ${changed.map(([k, v]) => `${OPTION_NAMES[k] || k} ${v}`).join(', ')}. `,
+    el('button', { type: 'button', class: 'link small', text: 'Use the use case’s values', onclick: applyUseCase }),
+  ] : []));
+  $('noiseLevel').disabled = !(readOption('rule') === 'sure' || readOption('rule') === 'bayes');
+}
+
+const OPTION_NAMES = { wavelet: 'wavelet', rule: 'rule', threshold: 'threshold', transform: 'transform', mode: 'mode', robust: 'robust fit', noiseLevel: 'noise level', level: 'J =' };
 
 function fillWavelets(names) {
   const sel = $('wavelet');
   const cur = sel.value || DEFAULTS.wavelet;
   sel.replaceChildren(...names.map((n) => el('option', { value: n, text: n })));
   sel.value = names.includes(cur) ? cur : DEFAULTS.wavelet;
+  showUseCase();
 }
 
 function gatherOptions() {
@@ -173,11 +227,15 @@ function gatherOptions() {
     if (!(Number.isFinite(sampleRate) && sampleRate > 0)) throw new Error(`The sample rate must be a number of Hz > 0, got '${srText}'.`);
   }
   if (!columns.length) throw new Error('Choose at least one rate column.');
-  return {
+  const u = useCase($('useCase').value);
+  const o = {
     columns, timeColumn: tc === '' ? null : Number(tc), sampleRate,
-    wavelet: $('wavelet').value, level, threshold: $('threshold').value, rule: $('rule').value,
-    detrend: $('detrend').value, unit: $('unit').value,
+    useCase: u.id, preset: u.preset || null, changed: changedOptions().map(([k]) => k),
+    wavelet: $('wavelet').value, detrend: $('detrend').value, unit: $('unit').value,
   };
+  for (const k of ADVANCED) o[k] = readOption(k);
+  o.level = level;
+  return o;
 }
 
 // ---------------------------------------------------------------- loading
@@ -219,7 +277,13 @@ async function openDemo() {
 }
 
 function showLoaded(info) {
+  // A use case with "the largest level" follows the log's length, unless the user set J.
+  const before = app.loaded ? app.loaded.rows : 0;
+  const u = useCase($('useCase').value);
+  const followLevel = u.options.level === 'max' && readOption('level') === useCaseOptions(u, before).level;
   app.loaded = info;
+  if (followLevel) { writeOption('level', useCaseOptions(u, info.rows).level); saveOptions(); }
+  showUseCase();
   performance.mark('gw:loaded');
   const s = info.source;
   const kb = s.size >= 1 << 20 ? `${(s.size / (1 << 20)).toFixed(1)} MB` : `${(s.size / 1024).toFixed(1)} kB`;
@@ -383,22 +447,31 @@ async function showResults() {
   $('preview-box').open = false; // the results take the first screen; the preview stays one click away
   $('placeholder').hidden = true;
   $('results-box').hidden = false;
-  $('results-for').textContent = `· ${r.source.name} · ${r.rows.toLocaleString('en')} samples at ${fmt(r.sampleRate, 6)} Hz · ${r.options.wavelet}, J = ${r.options.level}, ${r.options.threshold}, ${r.options.rule}`;
+  const o = r.options;
+  const uc = useCase(o.useCase);
+  $('results-for').textContent = `· ${r.source.name} · ${r.rows.toLocaleString('en')} samples at ${fmt(r.sampleRate, 6)} Hz · ${configText(o)} · use case: ${uc.label}${o.changed.length ? ` (changed: ${o.changed.map((k) => OPTION_NAMES[k] || k).join(', ')})` : ''}`;
   const u = r.options.unit;
+  const noFit = r.axes.some((a) => !a.fitted);
+  $('model-note').hidden = !noFit;
+  $('model-note').textContent = noFit
+    ? `The rule '${o.rule}'${o.rule === 'sure' || o.rule === 'bayes' ? ` with noise level '${o.noiseLevel}'` : ''} fits no noise model: the parameters below are a separate fit of the 1/f + white model (estimateNoise, same wavelet, level and transform), for reference; the thresholds did not use it.`
+    : '';
   // Parameter table: one column per axis; the first axis carries the test hooks.
   const head = el('tr', {}, el('th', { scope: 'col', text: 'parameter' }), ...r.axes.map((a) => el('th', { scope: 'col', text: a.name })));
   const body = [];
   for (const [key, label, get, sq] of PARAM_ROWS) {
     body.push(el('tr', {}, el('th', { scope: 'row', text: sq ? `${label}, (${u})²` : label }), ...r.axes.map((a, i) => {
-      const v = get(a.model);
+      const v = a.model ? get(a.model) : null;
       return el('td', { text: fmt(v, key === 'loglik' ? 8 : 4), title: exact(v), dataValue: exact(v), dataTestid: i === 0 && key !== 'loglik' ? `result-${key}` : null });
     })));
   }
-  body.push(el('tr', {}, el('th', { scope: 'row', text: 'iterations / converged' }), ...r.axes.map((a) => el('td', {},
-    `${a.model.iterations} / `, el('span', { class: a.model.converged ? 'ok' : 'no', text: a.model.converged ? 'yes' : 'no' })))));
-  body.push(el('tr', {}, el('th', { scope: 'row', text: 'on a boundary' }), ...r.axes.map((a) => el('td', {},
-    ...(a.model.boundary.length ? a.model.boundary.map((b) => el('span', { class: 'flag', text: b, title: `${b} sits on an edge of its domain` })) : ['none'])))));
-  body.push(el('tr', {}, el('th', { scope: 'row', text: 'white noise as ARW, from σ_w²' }), ...r.axes.map((a) => el('td', { text: arwText(a.model.sigmaW2, r.sampleRate, u) }))));
+  const none = () => el('td', { class: 'muted', text: '—' });
+  body.push(el('tr', {}, el('th', { scope: 'row', text: 'iterations / converged' }), ...r.axes.map((a) => (!a.model ? none() : el('td', {},
+    `${a.model.iterations} / `, el('span', { class: a.model.converged ? 'ok' : 'no', text: a.model.converged ? 'yes' : 'no' }))))));
+  body.push(el('tr', {}, el('th', { scope: 'row', text: 'on a boundary' }), ...r.axes.map((a) => (!a.model ? none() : el('td', {},
+    ...(a.model.boundary.length ? a.model.boundary.map((b) => el('span', { class: 'flag', text: b, title: `${b} sits on an edge of its domain` })) : ['none']))))));
+  body.push(el('tr', {}, el('th', { scope: 'row', text: 'white noise as ARW, from σ_w²' }), ...r.axes.map((a) => (!a.model ? none() : el('td', { text: arwText(a.model.sigmaW2, r.sampleRate, u) })))));
+  if (noFit) body.push(el('tr', { class: 'sub' }, el('th', { scope: 'row', text: 'model used by the rule' }), ...r.axes.map((a) => el('td', { text: a.fitted ? 'yes' : 'no (reference fit)' }))));
   if (r.demo) {
     const known = (a) => r.demo.axes.find((d) => d.name === a.name)?.params;
     body.push(el('tr', { class: 'sub' }, el('th', { scope: 'row', text: 'demo: known γ' }), ...r.axes.map((a) => el('td', { text: known(a) ? fmt(known(a).gamma) : '—' }))));
@@ -407,7 +480,8 @@ async function showResults() {
   $('params').replaceChildren(el('thead', {}, head), el('tbody', {}, ...body));
   const warns = [];
   for (const a of r.axes) {
-    for (const w of new Set([...(a.warnings || []), ...(a.model.warnings || [])])) warns.push(`${a.name}: ${w}`);
+    for (const w of new Set([...(a.warnings || []), ...((a.model && a.model.warnings) || [])])) warns.push(`${a.name}: ${w}`);
+    if (a.modelError) warns.push(`${a.name}: no reference noise fit: ${a.modelError}`);
     if (a.allanError) warns.push(`${a.name}: Allan deviation: ${a.allanError}`);
   }
   if (!app.engine.has.allan) warns.push('This build of the package has no Allan deviation yet: the Allan plot and terms are empty.');
@@ -459,7 +533,18 @@ async function drawAxis() {
     },
   });
   await app.signal.request(null, null);
-  app.wvar = waveletVariancePlot($('plot-wvar'), { model: a.model, level: r.options.level, sampleRate: r.sampleRate, unit: u });
+  const rule = r.options.rule;
+  $('wvar-caption').replaceChildren(el('b', { text: 'Wavelet variance per scale' }), a.fitted
+    ? ` (${r.options.robust ? 'robust, (MAD/0.6745)²' : 'mean squares'}) and the fitted model σ_m² = σ²β^−m + σ_w²`
+    : ` (mean squares): no model fitted by this rule (${rule}${rule === 'sure' || rule === 'bayes' ? `, noise level ${r.options.noiseLevel}` : ''})`);
+  if (a.model) {
+    app.wvar = waveletVariancePlot($('plot-wvar'), {
+      model: a.model, level: r.options.level, sampleRate: r.sampleRate, unit: u, fitted: a.fitted, robust: !!r.options.robust,
+    });
+  } else {
+    $('plot-wvar').append(el('p', { class: 'muted', text: `No wavelet variances: ${a.modelError}` }));
+  }
+  $('plot-wvar').dataset.model = a.fitted ? 'fitted' : 'none'; // for tests
   scaleTable(a);
   if (a.allan) {
     app.allan = allanPlot($('plot-allan'), { allan: a.allan, terms: a.terms, unit: u });
@@ -472,12 +557,25 @@ async function drawAxis() {
 function scaleTable(a) {
   const fig = $('plot-wvar').parentElement;
   fig.querySelector('details')?.remove();
+  if (!a.model) return;
+  // Without a model from the rule, the model columns are the reference fit's: not shown.
   const rows = a.model.scales.map((s, i) => el('tr', {},
     el('td', { text: String(s.m) }), el('td', { text: s.count.toLocaleString('en') }),
-    el('td', { text: fmt(s.variance), title: exact(s.variance) }), el('td', { text: fmt(s.modelVariance), title: exact(s.modelVariance) }),
-    el('td', { text: fmt(a.thresholds[i] ?? s.threshold), title: exact(a.thresholds[i] ?? s.threshold) }), el('td', { text: s.used ? 'yes' : 'no' })));
+    el('td', { text: fmt(s.variance), title: exact(s.variance) }), el('td', { text: fmt(s.robustVariance), title: exact(s.robustVariance) }),
+    a.fitted ? el('td', { text: fmt(s.modelVariance), title: exact(s.modelVariance) }) : el('td', { class: 'muted', text: '—' }),
+    el('td', { text: fmt(a.thresholds[i] ?? s.threshold), title: exact(a.thresholds[i] ?? s.threshold) }),
+    el('td', { text: a.fitted ? (s.used ? 'yes' : 'no') : '—' })));
   fig.append(el('details', {}, el('summary', { class: 'small', text: 'Per-scale table' }),
-    el('table', { class: 'params' }, el('thead', {}, el('tr', {}, ...['m', 'N(m)', 's_m', 'σ_m² (model)', 'threshold t_m', 'in fit'].map((h) => el('th', { scope: 'col', text: h })))), el('tbody', {}, ...rows))));
+    el('table', { class: 'params' }, el('thead', {}, el('tr', {}, ...['m', 'N(m)', 's_m (mean square)', '(MAD/0.6745)²', 'σ_m² (model)', 'threshold t_m', 'in fit'].map((h) => el('th', { scope: 'col', text: h })))), el('tbody', {}, ...rows))));
+}
+
+/** The configuration in a few words: "db10, J = 12, soft, sure, swt, periodization, robust, noise level model". */
+function configText(o) {
+  const bits = [o.wavelet, `J = ${o.level}`, o.threshold, o.rule, o.transform, o.mode];
+  if (o.robust) bits.push('robust');
+  if (o.rule === 'sure' || o.rule === 'bayes') bits.push(`noise level ${o.noiseLevel}`);
+  if (o.detrend !== 'none') bits.push(`detrend ${o.detrend}`);
+  return bits.join(', ');
 }
 
 const TERM_NAMES = { q: 'Q quantization', n: 'N angle random walk', b: 'B bias instability', k: 'K rate random walk', r: 'R rate ramp' };
@@ -532,18 +630,25 @@ function report() {
     source: { name: r.source.name, kind: r.source.kind, bytes: r.source.size, rows: r.rows, header: r.loaded.header, dialect: r.loaded.dialect, warnings: r.loaded.warnings },
     demo: r.demo,
     options: { ...r.options, columns: r.options.columns.map((c) => r.loaded.header[c]), timeColumn: r.options.timeColumn == null ? null : r.loaded.header[r.options.timeColumn] },
+    configuration: {
+      useCase: r.options.useCase, useCaseLabel: useCase(r.options.useCase).label, preset: r.options.preset,
+      changedFromUseCase: r.options.changed, summary: configText(r.options),
+      denoiseOptions: r.denoiseOptions, // exactly what the package's denoise() was given
+    },
     sampleRate: r.sampleRate,
     sampling: r.sampling,
     axes: r.axes.map((a) => ({
       column: a.name,
-      parameters: {
+      // fitted: the rule's own model; otherwise estimateNoise's reference fit (or null).
+      modelFittedByRule: a.fitted,
+      parameters: a.model ? {
         beta: a.model.beta, gamma: a.model.gamma, sigma2: a.model.sigma2, sigmaW2: a.model.sigmaW2,
         logLikelihood: a.model.logLikelihood, iterations: a.model.iterations, converged: a.model.converged,
-        boundary: a.model.boundary, method: a.model.method ?? 'ml',
-      },
-      scales: a.model.scales.map((s, i) => ({ ...s, threshold: a.thresholds[i] ?? s.threshold })),
+        boundary: a.model.boundary, method: a.model.method ?? 'ml', ...(a.fitted ? {} : { reference: true }),
+      } : null,
+      scales: a.model ? a.model.scales.map((s, i) => ({ ...s, threshold: a.thresholds[i] ?? s.threshold })) : [],
       thresholds: a.thresholds,
-      warnings: [...new Set([...(a.warnings || []), ...(a.model.warnings || [])])],
+      warnings: [...new Set([...(a.warnings || []), ...((a.model && a.model.warnings) || [])])],
       raw: a.rawStats,
       removed: a.resStats,
       allan: a.allan ? { raw: a.allan.raw, denoised: a.allan.den } : null,
@@ -567,10 +672,12 @@ function wire() {
   $('run').addEventListener('click', run);
   $('cancel').addEventListener('click', cancel);
   $('time-col').addEventListener('change', onTimeColumnChange);
-  for (const k of Object.keys(DEFAULTS)) $(k).addEventListener('change', saveOptions);
+  $('useCase').addEventListener('change', applyUseCase);
+  for (const k of Object.keys(DEFAULTS)) if (k !== 'useCase') $(k).addEventListener('change', () => { saveOptions(); showUseCase(); });
   $('reset-options').addEventListener('click', () => {
-    for (const [k, v] of Object.entries(DEFAULTS)) $(k).value = String(v);
+    for (const [k, v] of Object.entries(DEFAULTS)) writeOption(k, v);
     saveOptions();
+    showUseCase();
   });
   $('show-residual').addEventListener('change', (e) => app.signal && app.signal.setResidual(e.target.checked));
   $('reset-zoom').addEventListener('click', () => app.signal && app.signal.request(null, null));

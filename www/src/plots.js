@@ -156,36 +156,65 @@ export class SignalPlot {
 
 /**
  * Wavelet variance per scale: measured s_m (filled = used in the fit, hollow = not used),
- * model σ_m² = σ²β^(−m) + σ_w² and its parts σ²β^(−m) and σ_w².
+ * model σ_m² = σ²β^(−m) + σ_w² and its parts σ²β^(−m) and σ_w². With `robust`, the measured
+ * points are the robust variances (MAD_m/0.6745)² the model was fitted to, and the mean
+ * squares are drawn small beside them. With `fitted: false` (a rule that fits no model) only
+ * the measured mean squares are drawn.
  */
-export function waveletVariancePlot(el, { model, level, sampleRate, unit }) {
+export function waveletVariancePlot(el, { model, level, sampleRate, unit, fitted = true, robust = false }) {
   const ms = model.scales.map((s) => s.m);
   const pos = (v) => (v > 0 && Number.isFinite(v) ? v : null);
-  const used = model.scales.map((s) => (s.used ? pos(s.variance) : null));
-  const unused = model.scales.map((s) => (s.used ? null : pos(s.variance)));
-  const mod = model.scales.map((s) => pos(s.modelVariance));
-  const frac = ms.map((m) => pos(model.sigma2 * model.beta ** -m));
-  const white = ms.map(() => pos(model.sigmaW2));
+  const meas = (s) => (fitted && robust ? s.robustVariance : s.variance);
+  const used = model.scales.map((s) => (s.used || !fitted ? pos(meas(s)) : null));
+  const unused = model.scales.map((s) => (s.used || !fitted ? null : pos(meas(s))));
   const period = (m) => 2 ** (level - m + 1) / sampleRate; // detail level j = J − m + 1 spans ≈ 2^j samples
+  const series = [
+    { label: 'scale m', value: (u, v) => (v == null ? '—' : `${v} (≈${fmt(period(v), 3)} s)`) },
+    { label: fitted && robust ? 'robust (MAD/0.6745)²' : 'measured s_m', stroke: COLORS.ink, paths: () => null, points: { show: true, size: 8, fill: COLORS.ink }, value: (u, v) => fmt(v) },
+  ];
+  const data = [ms, used];
+  if (fitted) {
+    series.push({ label: 'measured, not in fit', stroke: COLORS.ink, paths: () => null, points: { show: true, size: 8, fill: '#fff' }, value: (u, v) => fmt(v) });
+    data.push(unused);
+    if (robust) {
+      series.push({ label: 'mean square s_m', stroke: COLORS.fit, paths: () => null, points: { show: true, size: 5, fill: COLORS.fit }, value: (u, v) => fmt(v) });
+      data.push(model.scales.map((s) => pos(s.variance)));
+    }
+    series.push(
+      { label: 'model σ_m²', stroke: COLORS.model, width: 2, value: (u, v) => fmt(v) },
+      { label: 'fractal σ²β^−m', stroke: COLORS.fractal, width: 1.5, dash: [6, 4], value: (u, v) => fmt(v) },
+      { label: 'white σ_w²', stroke: COLORS.white, width: 1.5, dash: [2, 3], value: (u, v) => fmt(v) },
+    );
+    data.push(model.scales.map((s) => pos(s.modelVariance)), ms.map((m) => pos(model.sigma2 * model.beta ** -m)), ms.map(() => pos(model.sigmaW2)));
+  }
   const opts = {
     width: widthOf(el),
     height: 300,
     scales: { x: { time: false, range: [0.7, level + 0.3] }, y: { distr: 3 } },
-    series: [
-      { label: 'scale m', value: (u, v) => (v == null ? '—' : `${v} (≈${fmt(period(v), 3)} s)`) },
-      { label: 'measured s_m', stroke: COLORS.ink, paths: () => null, points: { show: true, size: 8, fill: COLORS.ink }, value: (u, v) => fmt(v) },
-      { label: 'measured, not in fit', stroke: COLORS.ink, paths: () => null, points: { show: true, size: 8, fill: '#fff' }, value: (u, v) => fmt(v) },
-      { label: 'model σ_m²', stroke: COLORS.model, width: 2, value: (u, v) => fmt(v) },
-      { label: 'fractal σ²β^−m', stroke: COLORS.fractal, width: 1.5, dash: [6, 4], value: (u, v) => fmt(v) },
-      { label: 'white σ_w²', stroke: COLORS.white, width: 1.5, dash: [2, 3], value: (u, v) => fmt(v) },
-    ],
+    series,
     axes: [
-      { ...axisBase, label: 'scale m (1 = coarsest) · time scale ≈ 2^(J−m+1)/fs', incrs: [1], values: (u, s) => s.map((m) => (Number.isInteger(m) ? `${m}\n${fmt(period(m), 2)} s` : '')), size: 54 },
+      { ...axisBase, label: 'scale m (1 = coarsest) · time scale ≈ 2^(J−m+1)/fs', incrs: [1, 2, 3, 4, 6, 8], space: 40, values: (u, s) => s.map((m) => (Number.isInteger(m) ? `${m}\n${fmt(period(m), 2)} s` : '')), size: 54 },
       { ...axisBase, label: `variance (${unit})²`, size: 70, values: logTicks },
     ],
     cursor: { drag: { x: false, y: false } },
   };
-  return new uPlot(opts, [ms, used, unused, mod, frac, white], el);
+  if (!fitted) {
+    // Says so on the chart itself, so a screenshot or a glance cannot take it for a fit.
+    opts.hooks = {
+      draw: [(u) => {
+        const ctx = u.ctx;
+        const r = uPlot.pxRatio;
+        ctx.save();
+        ctx.font = `${12 * r}px system-ui, sans-serif`;
+        ctx.fillStyle = COLORS.fit;
+        ctx.textAlign = 'right';
+        ctx.textBaseline = 'top';
+        ctx.fillText('no model fitted by this rule', u.bbox.left + u.bbox.width - 6 * r, u.bbox.top + 6 * r);
+        ctx.restore();
+      }],
+    };
+  }
+  return new uPlot(opts, data, el);
 }
 
 // report unit = native (input unit, τ in s) × factor; method.md §8 and src/allan/units.rs.

@@ -9,6 +9,7 @@
 import * as engine from './engine.js';
 import { Pyramid, decimate, lowerBound } from './decimate.js';
 import { demoSpec } from './shared.js';
+import { ruleHasModel } from './config.js';
 
 const state = {
   source: null, // { kind: 'file'|'demo', name, size }
@@ -104,7 +105,7 @@ const handlers = {
     }
 
     state.cancel = false;
-    const steps = cols.length * (engine.has.allan ? 3 : 1) + (options.rule !== 'fractal' ? cols.length : 0);
+    const steps = cols.length * (engine.has.allan ? 3 : 1) + (ruleHasModel(options) ? 0 : cols.length);
     let done = 0;
     const step = async (label) => {
       post({ type: 'progress', fraction: done / steps, label });
@@ -126,16 +127,24 @@ const handlers = {
         throw new Error(`column '${name}': ${e.message}`);
       }
       let model = d.model;
+      const fitted = model != null;
+      let modelError = null;
       done++;
       if (!model) {
-        await step(`${where}: noise model fit`);
-        model = engine.estimateNoise(raw, options);
+        // The rule fits no model: the per-scale variances (and, for reference, the 1/f +
+        // white fit) come from estimateNoise with the same transform.
+        await step(`${where}: wavelet variances and a reference noise fit`);
+        try {
+          model = engine.estimateNoise(raw, options);
+        } catch (e) {
+          modelError = e.message;
+        }
         done++;
       }
       timing.denoiseMs += now() - t0;
       const den = d.signal;
       const axis = {
-        column: c, name, model, thresholds: d.thresholds, warnings: d.warnings,
+        column: c, name, model, fitted, modelError, thresholds: d.thresholds, warnings: d.warnings,
         rawStats: stats(raw), resStats: stats(raw, den),
         allan: null, terms: null, allanError: null,
       };
@@ -172,6 +181,7 @@ const handlers = {
     const x0 = xAt(0);
     const x1 = xAt(n - 1);
     return {
+      denoiseOptions: engine.denoiseOptions(options),
       sampleRate: fs, sampling: samp, xLabel, xRange: [x0, x1], rows: n, timing,
       source: publicSource(),
       axes: axes.map(({ pyr, den, ...a }) => a),
