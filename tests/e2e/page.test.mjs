@@ -175,6 +175,7 @@ test('other options: rule universal, hard threshold, J = 4, no time column and a
   await page.fill('#sample-rate', '50');
   await page.uncheck('#rate-col-list input[value="1"]');
   await page.check('#rate-col-list input[value="0"]'); // the old time column is now a rate column
+  await page.click('#advanced summary'); // rule, threshold and J are under Advanced
   await page.selectOption('#rule', 'universal');
   await page.selectOption('#threshold', 'hard');
   await page.fill('#level', '4');
@@ -293,6 +294,7 @@ test('a file dropped on the page opens like a chosen one', async () => {
 test('options are remembered between visits', async () => {
   const { page, context } = await newPage();
   await page.selectOption('#wavelet', 'sym8');
+  await page.click('#advanced summary');
   await page.fill('#level', '4');
   await page.dispatchEvent('#level', 'change');
   await page.selectOption('#threshold', 'hard');
