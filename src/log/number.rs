@@ -7,6 +7,13 @@
 //! else (`0x10`, `1_000`, `1,5` without a decimal comma, `12 abc`) is not a number. `nan`,
 //! `inf`, `infinity` and values that overflow f64 (`1e400`) are rejected as not finite.
 //!
+//! In front of it sits [`fast_decimal`], Clinger's exact fast path for the cells a log is
+//! made of (`12345.67`, `-0.012345`, `1.5e-3`): at most 19 digits whose value w < 2^53 and a
+//! decimal exponent |e| ≤ 22, so that w and 10^|e| are exact f64s and one IEEE multiplication
+//! or division, rounded once, gives the correctly rounded result, the same bits as
+//! `str::parse`. Every other text goes to `str::parse`, which therefore also decides what is
+//! and is not a number.
+//!
 //! Writing uses Rust's `Display` (`{}`) for f64, which prints the shortest digits that round-trip,
 //! as plain decimals when 1e-5 ≤ |x| < 1e16, and `LowerExp` (`{:e}`, also shortest round-trip,
 //! e.g. `1.5e-7`, `1e300`) outside that range so that tiny and huge values stay short.
@@ -59,6 +66,114 @@ pub(crate) fn shorten(text: &str) -> String {
     }
 }
 
+/// 10^0 .. 10^22, every one exact in f64.
+const POW10: [f64; 23] = [
+    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
+    1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+];
+
+/// Clinger's fast path on a whole cell: `[+-]? digits [sep digits] ([eE] [+-]? digits)?`
+/// with at least one mantissa digit, at most 19 mantissa digits of value w ≤ 2^53 and a
+/// decimal exponent in [−22, 22], read exactly (one rounding, so the result is
+/// `str::parse`'s, bit for bit). `None` for any other text (including valid numbers outside
+/// the fast path): the caller then asks `str::parse`. `sep` is the decimal separator byte
+/// (`.`, or `,` for a decimal comma).
+#[inline]
+pub(crate) fn fast_decimal(s: &[u8], sep: u8) -> Option<f64> {
+    match scan_decimal(s, 0, sep) {
+        Some((v, end)) if end == s.len() => Some(v),
+        _ => None,
+    }
+}
+
+/// [`fast_decimal`] on the longest prefix of `s[at..]` that the fast path's grammar takes:
+/// `Some((value, end))` with `end` the index just after it, so a row reader can check what
+/// follows (a delimiter, padding, the end of the line) without scanning the cell twice.
+/// `None` when no prefix is a fast-path number, or when the text goes on in a way that
+/// the fast path does not decide (more mantissa digits than it takes, an `e` not followed by
+/// 1 to 4 exponent digits): `str::parse` must then see the whole cell.
+#[inline]
+pub(crate) fn scan_decimal(s: &[u8], at: usize, sep: u8) -> Option<(f64, usize)> {
+    let n = s.len();
+    let mut i = at;
+    let neg = match s.get(i) {
+        Some(b'-') => {
+            i += 1;
+            true
+        }
+        Some(b'+') => {
+            i += 1;
+            false
+        }
+        _ => false,
+    };
+    let mut w: u64 = 0;
+    let start = i;
+    while i < n {
+        let d = s[i].wrapping_sub(b'0');
+        if d > 9 {
+            break;
+        }
+        w = w.wrapping_mul(10).wrapping_add(u64::from(d));
+        i += 1;
+    }
+    let mut digits = i - start;
+    let mut frac = 0usize;
+    if i < n && s[i] == sep {
+        i += 1;
+        let fstart = i;
+        while i < n {
+            let d = s[i].wrapping_sub(b'0');
+            if d > 9 {
+                break;
+            }
+            w = w.wrapping_mul(10).wrapping_add(u64::from(d));
+            i += 1;
+        }
+        frac = i - fstart;
+        digits += frac;
+    }
+    // Up to 19 digits fit in u64 (< 10^19 < 2^64): no wrap-around happened then.
+    if digits == 0 || digits > 19 || w > (1u64 << 53) {
+        return None;
+    }
+    let mut e = -(frac as i64);
+    if i < n && (s[i] == b'e' || s[i] == b'E') {
+        i += 1;
+        let eneg = match s.get(i) {
+            Some(b'-') => {
+                i += 1;
+                true
+            }
+            Some(b'+') => {
+                i += 1;
+                false
+            }
+            _ => false,
+        };
+        let estart = i;
+        let mut x: i64 = 0;
+        while i < n && s[i].is_ascii_digit() {
+            if i - estart == 4 {
+                return None; // a long exponent (leading zeros, or out of range): str::parse
+            }
+            x = x * 10 + i64::from(s[i] - b'0');
+            i += 1;
+        }
+        if i == estart {
+            return None; // `1e`, `1e+`: not a number, str::parse says so
+        }
+        e += if eneg { -x } else { x };
+    }
+    let v = w as f64;
+    let v = if e >= 0 {
+        *POW10.get(e as usize)? * v
+    } else {
+        v / *POW10.get((-e) as usize)?
+    };
+    Some((if neg { -v } else { v }, i))
+}
+
 #[inline]
 fn parse_plain(text: &str) -> Option<f64> {
     text.parse::<f64>().ok()
@@ -75,6 +190,9 @@ fn parse_bytes(text: &[u8]) -> Option<f64> {
 pub(crate) fn parse_number(text: &str, decimal_comma: bool) -> Result<f64, NumError> {
     if text.is_empty() {
         return Err(NumError::Empty);
+    }
+    if let Some(v) = fast_decimal(text.as_bytes(), if decimal_comma { b',' } else { b'.' }) {
+        return Ok(v);
     }
     let parsed = if decimal_comma {
         if text.contains('.') {
@@ -205,6 +323,135 @@ mod tests {
         assert_eq!(pc("1,2,3"), Err(NumError::NotNumber));
         let long = format!("0,{}1", "0".repeat(80));
         assert_eq!(pc(&long), Ok(1e-81));
+    }
+
+    /// xorshift64*, deterministic.
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> u64 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+        }
+        fn below(&mut self, n: u64) -> usize {
+            (self.next() % n) as usize
+        }
+    }
+
+    /// A random decimal of the shapes logs hold and of the shapes around the fast path's
+    /// limits: 0–25 digits, a point anywhere (or none), an exponent of 0–5 digits, signs.
+    fn decimal(r: &mut Rng) -> String {
+        let mut t = String::new();
+        match r.below(4) {
+            0 => t.push('-'),
+            1 if r.below(4) == 0 => t.push('+'),
+            _ => {}
+        }
+        let digits = r.below(26);
+        let point = r.below(digits as u64 + 2);
+        for k in 0..digits {
+            if k == point {
+                t.push('.');
+            }
+            // Runs of 9s and 0s reach the rounding edges and 2^53 more often.
+            let d = match r.below(4) {
+                0 => 9,
+                1 => 0,
+                _ => r.below(10),
+            };
+            t.push(char::from(b'0' + d as u8));
+        }
+        if point == digits && r.below(3) == 0 {
+            t.push('.');
+        }
+        if r.below(3) == 0 {
+            t.push(if r.below(2) == 0 { 'e' } else { 'E' });
+            match r.below(3) {
+                0 => t.push('-'),
+                1 => t.push('+'),
+                _ => {}
+            }
+            for _ in 0..r.below(6) {
+                let top = if r.below(2) == 0 { 3 } else { 10 };
+                t.push(char::from(b'0' + r.below(top) as u8));
+            }
+        }
+        t
+    }
+
+    /// The reader's number parsing must give exactly `str::parse::<f64>`'s value (correct
+    /// rounding, the sign of zero) and accept and reject the same texts.
+    #[test]
+    fn parsing_equals_str_parse_on_random_decimals() {
+        let mut r = Rng(0x1234_5678_9abc_def1);
+        let mut fast = 0;
+        for _ in 0..400_000 {
+            let t = decimal(&mut r);
+            let want = t.parse::<f64>().ok().filter(|v| v.is_finite());
+            let got = parse_number(&t, false).ok();
+            assert_eq!(got.map(f64::to_bits), want.map(f64::to_bits), "{t:?}");
+            if let Some(v) = fast_decimal(t.as_bytes(), b'.') {
+                assert_eq!(
+                    Some(v.to_bits()),
+                    want.map(f64::to_bits),
+                    "fast path on {t:?}"
+                );
+                fast += 1;
+            }
+            // The same text with a decimal comma.
+            if !t.contains(',') {
+                let c = t.replace('.', ",");
+                let got = parse_number(&c, true).ok();
+                assert_eq!(got.map(f64::to_bits), want.map(f64::to_bits), "{c:?}");
+            }
+        }
+        // Most of the random texts are in the fast path, many are not.
+        assert!(fast > 100_000 && fast < 350_000, "{fast} in the fast path");
+    }
+
+    #[test]
+    fn parsing_equals_str_parse_on_random_text() {
+        let mut r = Rng(42);
+        let alphabet = b"0123456789.eE+-, xni";
+        for _ in 0..300_000 {
+            let len = r.below(12);
+            let t: String = (0..len)
+                .map(|_| char::from(alphabet[r.below(alphabet.len() as u64)]))
+                .collect();
+            let t = t.trim();
+            let want = t.parse::<f64>().ok().filter(|v| v.is_finite());
+            assert_eq!(
+                parse_number(t, false).ok().map(f64::to_bits),
+                want.map(f64::to_bits),
+                "{t:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn fast_path_edges() {
+        let f = |s: &str| fast_decimal(s.as_bytes(), b'.');
+        assert_eq!(f("9007199254740992"), Some(9007199254740992.0)); // 2^53
+        assert_eq!(f("9007199254740993"), None); // 2^53 + 1: str::parse rounds it
+        assert_eq!(f("1e22"), Some(1e22));
+        assert_eq!(f("1e23"), None);
+        assert_eq!(f("1e-22"), Some(1e-22));
+        assert_eq!(f("1e-23"), None);
+        assert_eq!(f("1e0022"), Some(1e22));
+        assert_eq!(f("1e00022"), None); // more than 4 exponent digits: str::parse
+        assert_eq!(f("-0.0").map(f64::to_bits), Some((-0.0f64).to_bits()));
+        assert_eq!(f("1."), Some(1.0));
+        assert_eq!(f(".5"), Some(0.5));
+        assert_eq!(f("."), None);
+        assert_eq!(f("-"), None);
+        assert_eq!(f("1e"), None);
+        assert_eq!(f("1e+"), None);
+        assert_eq!(f("1.5x"), None);
+        assert_eq!(scan_decimal(b"12.5,3", 0, b'.'), Some((12.5, 4)));
+        assert_eq!(scan_decimal(b"a,-2e3 ", 2, b'.'), Some((-2000.0, 6)));
+        assert_eq!(fast_decimal(b"1,25", b','), Some(1.25));
+        assert_eq!(fast_decimal(b"1.25", b','), None);
     }
 
     #[test]
