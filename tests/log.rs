@@ -1250,3 +1250,118 @@ fn excel_sep_directive() {
     let out = rewrite_columns(text, &log, &[(1, &[3.0, 4.5])]).unwrap();
     assert_eq!(out, b"sep=;\ntime;gx\n0;3\n1;4,5\n");
 }
+
+/// A random decimal text that `str::parse` reads as a finite f64: the shapes logs hold
+/// (`12345.67`, `-0.012345`, `1.5e-3`) and the ones around the reader's fast path's limits
+/// (more than 19 digits, beyond 2^53, exponents past ±22, leading zeros).
+fn random_decimal(r: &mut Rng) -> String {
+    loop {
+        let mut t = String::new();
+        match r.below(4) {
+            0 => t.push('-'),
+            1 if r.below(4) == 0 => t.push('+'),
+            _ => {}
+        }
+        let digits = 1 + r.below(24);
+        let point = r.below(digits as u64 + 1);
+        for k in 0..digits {
+            if k == point && k > 0 {
+                t.push('.');
+            }
+            let d = match r.below(4) {
+                0 => 9,
+                1 => 0,
+                _ => r.below(10),
+            };
+            t.push(char::from(b'0' + d as u8));
+        }
+        if r.below(3) == 0 {
+            t.push(['e', 'E'][r.below(2)]);
+            t.push_str(["", "-", "+"][r.below(3)]);
+            let top = [10, 30, 400][r.below(3)];
+            t.push_str(&r.below(top).to_string());
+        }
+        if t.parse::<f64>().is_ok_and(f64::is_finite) {
+            return t;
+        }
+    }
+}
+
+/// Logs of random decimal texts in every dialect (with padding, quotes and a text column
+/// here and there, so both of the reader's row paths are taken): every value is exactly
+/// `str::parse::<f64>`'s, whole and in random chunks.
+#[test]
+fn random_decimal_texts_read_exactly_as_str_parse() {
+    let mut r = Rng(0x5eed_cafe_f00d_0001);
+    for round in 0..48 {
+        let d = round % 4;
+        let (delimiter, sep) = [
+            (Delimiter::Comma, ","),
+            (Delimiter::Semicolon, ";"),
+            (Delimiter::Tab, "\t"),
+            (Delimiter::Whitespace, " "),
+        ][d];
+        let dc = delimiter == Delimiter::Semicolon && round % 8 == 1;
+        let ncols = 1 + r.below(4);
+        let text_col = round % 3 == 0;
+        let mut text = String::new();
+        let mut names: Vec<String> = (0..ncols).map(|i| format!("g{i}")).collect();
+        if text_col {
+            names.insert(1.min(ncols), "status".to_string());
+        }
+        text.push_str(&names.join(sep));
+        text.push('\n');
+        let mut values = vec![Vec::new(); ncols];
+        for _ in 0..400 {
+            let mut cells = Vec::new();
+            for (c, col) in values.iter_mut().enumerate() {
+                let t = random_decimal(&mut r);
+                col.push(t.parse::<f64>().unwrap());
+                let t = if dc { t.replace('.', ",") } else { t };
+                cells.push(match r.below(12) {
+                    0 if delimiter == Delimiter::Tab => format!("  {t} "),
+                    0 if delimiter != Delimiter::Whitespace => format!("  {t}\t"),
+                    1 if delimiter != Delimiter::Whitespace && delimiter != Delimiter::Tab => {
+                        format!("\"{t}\"")
+                    }
+                    2 if delimiter == Delimiter::Whitespace => format!("{t}\t "),
+                    _ => t,
+                });
+                if text_col && c == 0 {
+                    cells.push(
+                        ["OK", "warn-1.5", "\"a b\"", "x\"y", "1e5x"][r.below(5)].to_string(),
+                    );
+                }
+            }
+            text.push_str(&cells.join(sep));
+            if r.below(10) == 0 && delimiter != Delimiter::Whitespace {
+                text.push_str(sep); // a trailing delimiter
+            }
+            text.push('\n');
+        }
+        let opts = ReadOptions {
+            delimiter: Some(delimiter),
+            decimal_comma: Some(dc),
+            has_header: Some(true),
+            no_time_column: true,
+            columns: (0..ncols)
+                .map(|c| ColumnRef::Index(if text_col && c >= 1 { c + 1 } else { c }))
+                .collect(),
+            ..ReadOptions::default()
+        };
+        let bytes = text.as_bytes();
+        let log = read_log(bytes, &opts).unwrap_or_else(|e| panic!("{e}\n{text}"));
+        let bits = |v: &[Vec<f64>]| -> Vec<Vec<u64>> {
+            v.iter()
+                .map(|c| c.iter().map(|x| x.to_bits()).collect())
+                .collect()
+        };
+        assert_eq!(bits(&log.rates), bits(&values), "round {round}:\n{text}");
+        let sizes = [1 + r.below(7), 1 + r.below(300), 1 + r.below(5000)];
+        assert_eq!(
+            read_chunked(bytes, &opts, &sizes).unwrap(),
+            log,
+            "round {round}"
+        );
+    }
+}

@@ -146,10 +146,52 @@ impl LineSplitter {
     }
 }
 
-/// Position of the first `needle` in `hay`.
+const LO: u64 = 0x0101_0101_0101_0101;
+const HI: u64 = 0x8080_8080_8080_8080;
+
+/// The bytes of `c` (8 of them) as one little-endian word.
+#[inline]
+fn word(c: &[u8]) -> u64 {
+    let mut b = [0u8; 8];
+    b.copy_from_slice(c);
+    u64::from_le_bytes(b)
+}
+
+/// Position of the first `needle` in `hay`, eight bytes at a time (wasm has no SIMD by
+/// default, but it has 64-bit words): a word holds `needle` when `w ^ needle×8` has a zero
+/// byte, and the lowest bit of `(x − LO) & !x & HI` marks the first one exactly.
 #[inline]
 pub(crate) fn memchr(needle: u8, hay: &[u8]) -> Option<usize> {
-    hay.iter().position(|&b| b == needle)
+    let pat = LO.wrapping_mul(u64::from(needle));
+    let mut chunks = hay.chunks_exact(8);
+    let mut i = 0;
+    for c in &mut chunks {
+        let x = word(c) ^ pat;
+        let z = x.wrapping_sub(LO) & !x & HI;
+        if z != 0 {
+            return Some(i + (z.trailing_zeros() / 8) as usize);
+        }
+        i += 8;
+    }
+    chunks
+        .remainder()
+        .iter()
+        .position(|&b| b == needle)
+        .map(|k| i + k)
+}
+
+/// Whether `bytes` are all ASCII without NUL, so that every line in them passes
+/// [`check_text`] (a chunk that is not gets its lines checked one by one, for the error).
+#[inline]
+pub(crate) fn is_clean_ascii(bytes: &[u8]) -> bool {
+    let mut chunks = bytes.chunks_exact(8);
+    let mut acc = 0u64;
+    for c in &mut chunks {
+        let x = word(c);
+        // A byte ≥ 0x80 sets its high bit in x; a zero byte sets it in (x − LO) & !x.
+        acc |= x | (x.wrapping_sub(LO) & !x);
+    }
+    acc & HI == 0 && chunks.remainder().iter().all(|&b| b != 0 && b < 0x80)
 }
 
 /// Strips a UTF-8 BOM from line 1: returns (bom, rest).
@@ -618,6 +660,35 @@ mod tests {
                 (2, b"b".to_vec(), b"\r".to_vec())
             ]
         );
+    }
+
+    #[test]
+    fn word_at_a_time_search_equals_the_bytewise_one() {
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        for len in 0..80 {
+            for _ in 0..40 {
+                let hay: Vec<u8> = (0..len)
+                    .map(|_| {
+                        x ^= x << 13;
+                        x ^= x >> 7;
+                        x ^= x << 17;
+                        [b'0', b',', b'\n', 0, 0x80, 0xff, b'1', b'\r'][(x % 8) as usize]
+                    })
+                    .collect();
+                for needle in [b',', b'\n', 0, 0x80, 0xff, b'x'] {
+                    assert_eq!(
+                        memchr(needle, &hay),
+                        hay.iter().position(|&b| b == needle),
+                        "{hay:?} {needle}"
+                    );
+                }
+                assert_eq!(
+                    is_clean_ascii(&hay),
+                    hay.iter().all(|&b| b != 0 && b < 0x80),
+                    "{hay:?}"
+                );
+            }
+        }
     }
 
     #[test]

@@ -4,10 +4,11 @@
 
 use super::dialect::{sniff, Plan, SampleScan};
 use super::fields::{
-    blank_delims, check_text, line_kind_at, split_bom, Fields, LineKind, LineSplitter, SplitError,
+    blank_delims, check_text, is_clean_ascii, line_kind_at, memchr, split_bom, Fields, LineKind,
+    LineSplitter, SplitError,
 };
-use super::number::{parse_number, NumError};
-use super::{Log, ReadOptions};
+use super::number::{parse_number, scan_decimal, NumError};
+use super::{Delimiter, Log, ReadOptions};
 use crate::error::{Error, Result};
 
 const SKIP: u32 = u32::MAX;
@@ -40,6 +41,16 @@ struct RowSink {
     values: Vec<Vec<f64>>,
     rows: usize,
     data_start_line: usize,
+    /// The lines now coming are known to be ASCII without NUL (their chunk was checked
+    /// whole), so [`check_text`] is skipped for them.
+    clean: bool,
+    /// The delimiter byte, 0 for runs of whitespace.
+    delim: u8,
+    /// The decimal separator.
+    sep: u8,
+    /// Whether [`RowSink::row_fast`] may be tried: not when the decimal separator is also
+    /// the delimiter (a decimal comma in a comma file, where numbers must be quoted).
+    fast: bool,
 }
 
 impl RowSink {
@@ -53,6 +64,17 @@ impl RowSink {
             slots[t] = n as u32;
         }
         let values = vec![Vec::new(); n + usize::from(plan.time_column.is_some())];
+        let delim = match plan.dialect.delimiter {
+            Delimiter::Comma => b',',
+            Delimiter::Semicolon => b';',
+            Delimiter::Tab => b'\t',
+            Delimiter::Whitespace => 0,
+        };
+        let sep = if plan.dialect.decimal_comma {
+            b','
+        } else {
+            b'.'
+        };
         RowSink {
             delims: blank_delims(plan.dialect.delimiter),
             plan,
@@ -60,7 +82,75 @@ impl RowSink {
             values,
             rows: 0,
             data_start_line: 0,
+            clean: false,
+            delim,
+            sep,
+            fast: delim != sep,
         }
+    }
+
+    /// The row reader for the usual line (unquoted numbers and text, nothing unusual): one
+    /// pass that finds each field's end while it reads the number in it ([`scan_decimal`]),
+    /// with no other per-cell work. `false` when the line is anything else (a quote, an
+    /// empty or odd cell, a number outside the fast path, a short or long row): the values
+    /// it pushed are then taken back and [`RowSink::row`] reads the line the general way,
+    /// which gives the same numbers (the fast path's are `str::parse`'s) or the error.
+    #[inline]
+    fn row_fast(&mut self, b: &[u8]) -> bool {
+        let n = b.len();
+        let delim = self.delim;
+        let pad = |c: u8| c == b' ' || (c == b'\t' && delim != b'\t');
+        let fields = self.plan.dialect.fields;
+        let mut i = 0;
+        for idx in 0..fields {
+            while i < n && pad(b[i]) {
+                i += 1;
+            }
+            let slot = self.slots[idx];
+            if slot != SKIP {
+                match scan_decimal(b, i, self.sep) {
+                    Some((v, end)) => {
+                        self.values[slot as usize].push(v);
+                        i = end;
+                    }
+                    None => return false,
+                }
+                while i < n && pad(b[i]) {
+                    i += 1;
+                }
+            } else {
+                if i >= n || b[i] == b'"' {
+                    return false;
+                }
+                if delim == 0 {
+                    while i < n && !pad(b[i]) {
+                        i += 1;
+                    }
+                    while i < n && pad(b[i]) {
+                        i += 1;
+                    }
+                } else {
+                    i = memchr(delim, &b[i..]).map_or(n, |k| i + k);
+                }
+            }
+            if idx + 1 < fields {
+                // The next field: after the delimiter (whitespace: after the padding that
+                // ended this field).
+                if delim == 0 {
+                    if i == n || !pad(b[i - 1]) {
+                        return false;
+                    }
+                } else if i < n && b[i] == delim {
+                    i += 1;
+                } else {
+                    return false;
+                }
+            } else {
+                // After the last field only empty ones may follow (a trailing delimiter).
+                return b[i..].iter().all(|&c| pad(c) || (delim != 0 && c == delim));
+            }
+        }
+        true
     }
 
     fn reserve(&mut self, rows: usize) {
@@ -72,8 +162,15 @@ impl RowSink {
     }
 
     #[inline]
-    fn row(&mut self, text: &str) -> std::result::Result<(), RowError> {
-        let content = text.as_bytes();
+    fn row(&mut self, content: &[u8]) -> std::result::Result<(), RowError> {
+        if self.fast {
+            if self.row_fast(content) {
+                return Ok(());
+            }
+            for v in &mut self.values {
+                v.truncate(self.rows);
+            }
+        }
         let fields = self.plan.dialect.fields;
         let dc = self.plan.dialect.decimal_comma;
         let mut it = Fields::new(content, self.plan.dialect.delimiter);
@@ -83,7 +180,8 @@ impl RowSink {
             if idx < fields {
                 let slot = self.slots[idx];
                 if slot != SKIP {
-                    let cell = text.get(span.start..span.end).unwrap_or("\u{fffd}");
+                    let cell =
+                        std::str::from_utf8(&content[span.start..span.end]).unwrap_or("\u{fffd}");
                     match parse_number(cell, dc) {
                         Ok(v) => self.values[slot as usize].push(v),
                         Err(kind) => {
@@ -126,7 +224,8 @@ impl RowSink {
         }
     }
 
-    fn describe(&self, no: usize, text: &str, e: &RowError) -> Error {
+    fn describe(&self, no: usize, content: &[u8], e: &RowError) -> Error {
+        let text = std::str::from_utf8(content).unwrap_or("");
         let expected = self.plan.dialect.fields;
         let (column, message) = match *e {
             RowError::Short(got) | RowError::Long(got) => (
@@ -160,14 +259,23 @@ impl RowSink {
     }
 
     fn line(&mut self, no: usize, content: &[u8], term: &[u8]) -> Result<()> {
-        let (_, content) = split_bom(no, content);
-        let text = check_text(no, content)?;
-        if line_kind_at(no, content, self.delims) != LineKind::Record
+        // A line that starts with a digit, a sign or a point is a record (no BOM, not blank,
+        // not a comment, not `sep=`), the usual case; the others are classified in full.
+        let number_first = matches!(content.first(), Some(b'0'..=b'9' | b'-' | b'+' | b'.'));
+        let content = if number_first {
+            content
+        } else {
+            split_bom(no, content).1
+        };
+        if !self.clean {
+            check_text(no, content)?;
+        }
+        if (!number_first && line_kind_at(no, content, self.delims) != LineKind::Record)
             || self.plan.dialect.header_line == Some(no)
         {
             return Ok(());
         }
-        match self.row(text) {
+        match self.row(content) {
             Ok(()) => {
                 if self.rows == 0 {
                     self.data_start_line = no;
@@ -190,7 +298,7 @@ impl RowSink {
                         RowError::Split { kind, .. } => kind == SplitError::UnterminatedQuote,
                         RowError::Long(_) => false,
                     };
-                let err = self.describe(no, text, &e);
+                let err = self.describe(no, content, &e);
                 if !cut {
                     return Err(err);
                 }
@@ -211,12 +319,29 @@ impl RowSink {
 struct Parser {
     splitter: LineSplitter,
     sink: RowSink,
+    /// The unfinished line the splitter holds is ASCII without NUL.
+    carry_clean: bool,
 }
 
 impl Parser {
     fn push(&mut self, chunk: &[u8]) -> Result<()> {
+        // One check of the whole chunk instead of one per line (the lines of a chunk that
+        // is not clean, or that continue an unclean carry, are checked one by one).
+        let clean = is_clean_ascii(chunk);
+        let before = self.splitter.lines();
         let sink = &mut self.sink;
-        self.splitter.push(chunk, |no, c, t| sink.line(no, c, t))
+        sink.clean = clean && self.carry_clean;
+        let r = self.splitter.push(chunk, |no, c, t| sink.line(no, c, t));
+        // The carry is now this chunk's tail, or, when no line ended in it, the old carry
+        // and the whole chunk.
+        self.carry_clean = clean && (self.carry_clean || self.splitter.lines() > before);
+        r
+    }
+
+    fn finish(&mut self) -> Result<()> {
+        let sink = &mut self.sink;
+        sink.clean = self.carry_clean;
+        self.splitter.finish(|no, c, t| sink.line(no, c, t))
     }
 }
 
@@ -249,6 +374,9 @@ pub struct LogReader {
     size_hint: Option<u64>,
     state: State,
     failed: Option<Error>,
+    /// Whether rows may take [`RowSink::row_fast`] (always, except in the test that checks
+    /// it against the general path).
+    fast_rows: bool,
 }
 
 impl LogReader {
@@ -273,6 +401,7 @@ impl LogReader {
                 scan: SampleScan::default(),
             },
             failed: None,
+            fast_rows: true,
         })
     }
 
@@ -343,7 +472,9 @@ impl LogReader {
         let mut parser = Box::new(Parser {
             splitter: LineSplitter::new(plan.mode),
             sink: RowSink::new(plan),
+            carry_clean: true,
         });
+        parser.sink.fast &= self.fast_rows;
         parser.push(buffered)?;
         self.state = State::Parsing(parser);
         self.apply_hint();
@@ -380,8 +511,7 @@ impl LogReader {
         let State::Parsing(mut p) = self.state else {
             unreachable!("the reader is parsing after start")
         };
-        let sink = &mut p.sink;
-        p.splitter.finish(|no, c, t| sink.line(no, c, t))?;
+        p.finish()?;
         let lines = p.splitter.lines();
         let RowSink {
             plan,
@@ -429,4 +559,78 @@ pub fn read_log(bytes: &[u8], opts: &ReadOptions) -> Result<Log> {
     let mut r = LogReader::new(opts.clone())?;
     r.push(bytes)?;
     r.finish()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn read(bytes: &[u8], fast: bool, chunk: usize) -> Result<Log> {
+        let mut r = LogReader::new(ReadOptions::default())?;
+        r.fast_rows = fast;
+        for c in bytes.chunks(chunk.max(1)) {
+            r.push(c)?;
+        }
+        r.finish()
+    }
+
+    /// The fast row path and the general one give the same log or the same error, on random
+    /// log-like texts (every dialect's bytes, quotes, comments, junk, cut last lines).
+    #[test]
+    fn fast_rows_equal_the_general_path() {
+        let mut x = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move |n: usize| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x % n as u64) as usize
+        };
+        let pieces: [&[u8]; 24] = [
+            b"0", b"1", b"7", b"25", b".", b"-", b"+", b"e", b"E", b"e-5", b"1e400", b"nan", b",",
+            b",", b";", b"\t", b" ", b"  ", b"\"", b"a", b"#", b"\n", b"\r\n", b"0.125",
+        ];
+        let mut same_ok = 0;
+        for round in 0..4000 {
+            let mut t: Vec<u8> = match round % 4 {
+                0 => b"t,gx,gy\n".to_vec(),
+                1 => b"t;gx;gy\n".to_vec(),
+                2 => b"t\tgx\tstatus\n".to_vec(),
+                _ => b"t gx gy\n".to_vec(),
+            };
+            let sep: &[u8] = [b",", b";", b"\t", b" "][round % 4];
+            // Mostly well-formed rows, with random pieces spliced in.
+            for _ in 0..(1 + next(12)) {
+                for c in 0..3 {
+                    if c > 0 {
+                        t.extend_from_slice(sep);
+                    }
+                    let status = round % 4 == 2 && c == 2;
+                    t.extend_from_slice(if status {
+                        &b"OK"[..]
+                    } else {
+                        [&b"1.5"[..], b"-0.25", b"12", b"3e2"][next(4)]
+                    });
+                    if next(4 + 30 * (round % 3)) == 0 {
+                        t.extend_from_slice(pieces[next(pieces.len())]);
+                    }
+                }
+                t.extend_from_slice(if next(8) == 0 { b"" } else { b"\n" });
+            }
+            let chunk = 1 + next(40);
+            let a = read(&t, true, t.len());
+            let b = read(&t, false, t.len());
+            assert_eq!(a, b, "{:?}", String::from_utf8_lossy(&t));
+            assert_eq!(
+                read(&t, true, chunk),
+                a,
+                "chunks of {chunk}: {:?}",
+                String::from_utf8_lossy(&t)
+            );
+            same_ok += usize::from(a.is_ok());
+        }
+        assert!(
+            same_ok > 1000 && same_ok < 3900,
+            "{same_ok} of the random logs were read without an error"
+        );
+    }
 }
