@@ -39,23 +39,90 @@ export async function initEngine(module) {
 export const version = () => gw.version();
 export const wavelets = () => Array.from(gw.wavelets());
 
+// Logs are fed to the Rust reader (LogReader) in chunks, as the CLI does: a wasm call per
+// chunk lets V8 move the reader's loop to its optimising tier after the first few chunks
+// (it cannot swap code inside one long call), and the file is read ahead while a chunk is
+// parsed. The result is the same as readLog on the whole file (tests/log.rs checks any
+// chunking).
+const CHUNK = 4 << 20;
+
 /**
- * Reads a text log (every numeric column) into
+ * Reads a text log held in memory (every numeric column) into
  * { header, timeColumn|null, timeScale, columns: Map<index, Float64Array>, numericColumns,
- *   rateColumns, rows, dialect, warnings, dataStartLine }.
+ *   rateColumns, rows, dialect, warnings, dataStartLine, sampling, timing }.
  * @throws {Error} a message for the user that names the line and column when it can.
  */
 export function readLog(bytes) {
-  const r = gw.readLog(bytes);
+  const t0 = performance.now();
+  const reader = new gw.LogReader({});
+  let r;
+  try {
+    reader.sizeHint(bytes.length);
+    for (let off = 0; off < bytes.length; off += CHUNK) reader.push(bytes.subarray(off, off + CHUNK));
+    r = reader.finish();
+  } finally {
+    reader.free();
+  }
+  return wrapLog(r, bytes, { readMs: 0, parseMs: performance.now() - t0 });
+}
+
+/**
+ * readLog for a File (or Blob), read in chunks with the next one on its way while the
+ * reader parses the current one; the file's bytes are kept for the CSV download.
+ */
+export async function readLogFile(file) {
+  const t0 = performance.now();
+  const size = file.size;
+  const bytes = new Uint8Array(size);
+  const reader = new gw.LogReader({});
+  let waitMs = 0;
+  let off = 0;
+  let r;
+  try {
+    reader.sizeHint(size);
+    const part = (at) => (at < size ? file.slice(at, Math.min(size, at + CHUNK)).arrayBuffer() : null);
+    let next = part(0);
+    while (next) {
+      const t = performance.now();
+      const chunk = new Uint8Array(await next);
+      waitMs += performance.now() - t;
+      if (chunk.length === 0 || off + chunk.length > size) throw new Error('the file changed while it was read; open it again');
+      next = part(off + chunk.length);
+      bytes.set(chunk, off);
+      off += chunk.length;
+      reader.push(chunk);
+    }
+    r = reader.finish();
+  } finally {
+    reader.free();
+  }
+  const total = performance.now() - t0;
+  return wrapLog(r, bytes, { readMs: waitMs, parseMs: total - waitMs });
+}
+
+function wrapLog(r, bytes, timing) {
+  const t1 = performance.now();
   const columns = new Map();
   const timeColumn = r.timeColumn ?? null;
   if (timeColumn != null) columns.set(timeColumn, r.timeValues());
   const rateColumns = Array.from(r.rateColumns);
   rateColumns.forEach((c, k) => columns.set(c, r.rateValues(k)));
+  const t2 = performance.now();
+  // The time column's sampling, computed where the column already is (no copy into wasm).
+  let samp = null;
+  if (timeColumn != null) {
+    try {
+      samp = { ok: true, ...r.sampling() };
+    } catch (e) {
+      samp = { ok: false, problem: e.message };
+    }
+  }
   return {
     header: Array.from(r.header), timeColumn, timeScale: r.timeScale, columns,
     numericColumns: [...columns.keys()].sort((a, b) => a - b), rateColumns,
     rows: r.rows, dialect: r.dialect, warnings: Array.from(r.warnings), dataStartLine: r.dataStartLine,
+    sampling: samp,
+    timing: { ...timing, columnsMs: t2 - t1, samplingMs: performance.now() - t2 },
     _native: r, _bytes: bytes,
   };
 }

@@ -50,12 +50,8 @@ const handlers = {
     if (file.size > maxBytes) {
       throw new Error(`${file.name} is ${mb(file.size)}; this page reads logs up to ${mb(maxBytes)}. Split the log, or use the command-line tool.`);
     }
-    const t0 = now();
-    const bytes = new Uint8Array(await file.arrayBuffer());
-    const t1 = now();
-    const info = openLog(bytes, { kind: 'file', name: file.name, size: file.size });
-    info.timing = { readMs: t1 - t0, parseMs: now() - t1 };
-    return info;
+    const log = await engine.readLogFile(file);
+    return openLog(log, { kind: 'file', name: file.name, size: file.size });
   },
 
   async demo() {
@@ -68,8 +64,9 @@ const handlers = {
     for (const ax of spec.axes) cols.push(engine.synthesize({ length: spec.length, ...ax.params }));
     const names = ['time_s', ...spec.axes.map((a) => a.name)];
     const bytes = engine.writeCsv(names, cols);
-    const info = openLog(bytes, { kind: 'demo', name: 'demo-gyro-log.csv', size: bytes.length, spec });
-    info.timing = { synthMs: now() - t0 };
+    const t1 = now();
+    const info = openLog(engine.readLog(bytes), { kind: 'demo', name: 'demo-gyro-log.csv', size: bytes.length, spec });
+    info.timing = { ...info.timing, synthMs: t1 - t0 };
     return info;
   },
 
@@ -217,8 +214,8 @@ const handlers = {
   },
 };
 
-function openLog(bytes, source) {
-  const log = engine.readLog(bytes);
+/** Makes `log` (engine.readLog's) the current one and describes it for the page. */
+function openLog(log, source) {
   // Only now that the log is good does it replace the previous one (bad files keep it).
   const old = state.log;
   state.log = log;
@@ -228,12 +225,13 @@ function openLog(bytes, source) {
   for (let i = 0; i < Math.min(8, log.rows); i++) {
     preview.push(log.header.map((_, c) => (log.columns.has(c) ? log.columns.get(c)[i] : null)));
   }
-  const timeSampling = log.timeColumn != null ? engine.sampling(log.columns.get(log.timeColumn), log.timeScale) : null;
+
   return {
     source: publicSource(),
     header: log.header, rows: log.rows, timeColumn: log.timeColumn, timeScale: log.timeScale,
     numericColumns: log.numericColumns, rateColumns: log.rateColumns,
-    dialect: log.dialect, warnings: log.warnings, preview, sampling: timeSampling,
+    dialect: log.dialect, warnings: log.warnings, preview, sampling: log.sampling,
+    timing: log.timing,
   };
 }
 
