@@ -3,6 +3,9 @@
 // there), in headless Chromium on www/dist/ served over 127.0.0.1.
 //
 //   node benches/browser-bench.mjs [ROWS ...]      (default: 1000000 7200000)
+//   node benches/browser-bench.mjs --load-only [ROWS ...]
+//                                                  only file chosen → log read and parsed
+//                                                  (2780000 rows ≈ 100 MB), with MB/s
 //   GYROWAVE_REAL_LOG=path/to/log.csv              also time this file (default: the ADIS log
 //                                                  in ../shared/data when it exists)
 //
@@ -17,6 +20,7 @@ import { join, resolve } from 'node:path';
 import { once } from 'node:events';
 import { serve, launch, nodeApi, root } from '../tests/e2e/helpers.mjs';
 
+const loadOnly = process.argv.includes('--load-only');
 const sizes = process.argv.slice(2).map(Number).filter((n) => n > 0);
 if (!sizes.length) sizes.push(1_000_000, 7_200_000);
 const dir = join(tmpdir(), 'gyrowave-bench');
@@ -64,6 +68,15 @@ async function timeOne(browser, url, path) {
   await page.setInputFiles('[data-testid=file-input]', path);
   await page.waitForFunction(() => !document.querySelector('[data-testid=run]').disabled || document.querySelector('[data-testid=status]').textContent === 'error', null, { timeout: 600_000 });
   if ((await page.textContent('[data-testid=status]')) === 'error') throw new Error(await page.textContent('[data-testid=error]'));
+  if (loadOnly) {
+    const t = await page.evaluate(() => {
+      const at = (n) => performance.getEntriesByName(n).at(-1).startTime;
+      const g = window.gyrowave;
+      return { load: at('gw:loaded') - at('gw:file-chosen'), timing: g.loaded.timing, rows: g.loaded.rows, gap: window.__gap, version: g.engine.version };
+    });
+    await context.close();
+    return { ...t, errors };
+  }
   await page.click('[data-testid=run]');
   await page.waitForFunction(() => ['done', 'error'].includes(document.querySelector('[data-testid=status]').textContent), null, { timeout: 900_000 });
   if ((await page.textContent('[data-testid=status]')) === 'error') throw new Error(await page.textContent('[data-testid=error]'));
@@ -90,6 +103,28 @@ if (existsSync(real)) logs.push({ name: `real ADIS16405 log (${real.split('/').p
 const srv = await serve();
 const browser = await launch();
 const s = (ms) => `${(ms / 1000).toFixed(2)} s`;
+if (loadOnly) {
+  // Best of 3 page loads per file: the cores are shared, so single times vary.
+  console.log('| log | file | rows | waiting for file data | LogReader (push + finish) | file chosen → parsed | MB/s (chosen → parsed) | longest frame gap |');
+  console.log('| --- | --- | --- | --- | --- | --- | --- | --- |');
+  let version = '';
+  for (const l of logs) {
+    let b = null;
+    for (let k = 0; k < 3; k++) {
+      const r = await timeOne(browser, srv.url, l.path);
+      if (!b || r.load < b.load) b = r;
+    }
+    version = b.version;
+    const bytes = statSync(l.path).size;
+    console.log(`| ${l.name} | ${(bytes / 1e6).toFixed(0)} MB | ${b.rows.toLocaleString('en')} | ${s(b.timing.readMs)} | ${s(b.timing.parseMs)} | **${s(b.load)}** | ${(bytes / 1e6 / (b.load / 1000)).toFixed(0)} | ${Math.round(b.gap)} ms |`);
+    if (b.errors.length) console.log(`  console errors: ${b.errors.join(' | ')}`);
+    if (process.env.GYROWAVE_BENCH_PARTS) console.log(`  worker timing (ms): ${JSON.stringify(b.timing)}`);
+  }
+  console.log(`\ngyrowave ${version}; Chromium ${browser.version()}`);
+  await browser.close();
+  await srv.close();
+  process.exit(0);
+}
 console.log(`| log | file | rows × axes | read + parse | run (denoise + Allan) | draw | file chosen → plots drawn | longest frame gap |`);
 console.log('| --- | --- | --- | --- | --- | --- | --- | --- |');
 let version = '';
