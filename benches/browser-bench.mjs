@@ -8,6 +8,8 @@
 //                                                  (2780000 rows ≈ 100 MB), with MB/s
 //   GYROWAVE_REAL_LOG=path/to/log.csv              also time this file (default: the ADIS log
 //                                                  in ../shared/data when it exists)
+//   GYROWAVE_DIST=dir                              time another build of the page (default
+//                                                  www/dist)
 //
 // The synthetic logs are written once to $TMPDIR/gyrowave-bench/ with the package's Node
 // build (pkg/). Reported per log: reading + parsing in the worker, the run (denoise, noise fit
@@ -100,7 +102,8 @@ for (const n of sizes) logs.push({ name: `synthetic ${(n / 1e6).toFixed(1)}M row
 const real = process.env.GYROWAVE_REAL_LOG || resolve(root, '../shared/data/adis16405-static-100hz.csv');
 if (existsSync(real)) logs.push({ name: `real ADIS16405 log (${real.split('/').pop()})`, path: real });
 
-const srv = await serve();
+// GYROWAVE_DIST=dir: time another build of the page (default www/dist).
+const srv = await serve(process.env.GYROWAVE_DIST ? resolve(process.env.GYROWAVE_DIST) : undefined);
 const browser = await launch();
 const s = (ms) => `${(ms / 1000).toFixed(2)} s`;
 if (loadOnly) {

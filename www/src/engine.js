@@ -39,11 +39,12 @@ export async function initEngine(module) {
 export const version = () => gw.version();
 export const wavelets = () => Array.from(gw.wavelets());
 
-// Logs are fed to the Rust reader (LogReader) in chunks, as the CLI does: a wasm call per
-// chunk lets V8 move the reader's loop to its optimising tier after the first few chunks
-// (it cannot swap code inside one long call), and the file is read ahead while a chunk is
-// parsed. The result is the same as readLog on the whole file (tests/log.rs checks any
-// chunking).
+// Logs are fed to the Rust reader (LogReader) in 4 MiB chunks, as the CLI does, so that
+// only a chunk at a time is copied into wasm memory (which never shrinks) instead of the
+// whole file next to its parsed columns. The result is the same as readLog on the whole
+// file (tests/log.rs checks any chunking). The file itself is read whole first: reading it in
+// slices while parsing, which would overlap the two, measured slower on 2 shared cores
+// (0.72 s instead of 0.55 s for 104 MB), as each slice is a round trip to the browser.
 const CHUNK = 4 << 20;
 
 /**
@@ -52,7 +53,7 @@ const CHUNK = 4 << 20;
  *   rateColumns, rows, dialect, warnings, dataStartLine, sampling, timing }.
  * @throws {Error} a message for the user that names the line and column when it can.
  */
-export function readLog(bytes) {
+export function readLog(bytes, readMs = 0) {
   const t0 = performance.now();
   const reader = new gw.LogReader({});
   let r;
@@ -63,41 +64,14 @@ export function readLog(bytes) {
   } finally {
     reader.free();
   }
-  return wrapLog(r, bytes, { readMs: 0, parseMs: performance.now() - t0 });
+  return wrapLog(r, bytes, { readMs, parseMs: performance.now() - t0 });
 }
 
-/**
- * readLog for a File (or Blob), read in chunks with the next one on its way while the
- * reader parses the current one; the file's bytes are kept for the CSV download.
- */
+/** readLog for a File (or Blob); its bytes are kept for the CSV download. */
 export async function readLogFile(file) {
   const t0 = performance.now();
-  const size = file.size;
-  const bytes = new Uint8Array(size);
-  const reader = new gw.LogReader({});
-  let waitMs = 0;
-  let off = 0;
-  let r;
-  try {
-    reader.sizeHint(size);
-    const part = (at) => (at < size ? file.slice(at, Math.min(size, at + CHUNK)).arrayBuffer() : null);
-    let next = part(0);
-    while (next) {
-      const t = performance.now();
-      const chunk = new Uint8Array(await next);
-      waitMs += performance.now() - t;
-      if (chunk.length === 0 || off + chunk.length > size) throw new Error('the file changed while it was read; open it again');
-      next = part(off + chunk.length);
-      bytes.set(chunk, off);
-      off += chunk.length;
-      reader.push(chunk);
-    }
-    r = reader.finish();
-  } finally {
-    reader.free();
-  }
-  const total = performance.now() - t0;
-  return wrapLog(r, bytes, { readMs: waitMs, parseMs: total - waitMs });
+  const bytes = new Uint8Array(await file.arrayBuffer());
+  return readLog(bytes, performance.now() - t0);
 }
 
 function wrapLog(r, bytes, timing) {
