@@ -183,7 +183,7 @@ function changedOptions() {
   return Object.keys(want).filter((k) => readOption(k) !== want[k]).map((k) => [k, readOption(k)]);
 }
 
-/** Fills in the use case's values (the user's wavelet choice included). */
+/** Fills in the use case's values, the wavelet too (every recommendation is db10's). */
 function applyUseCase() {
   const want = caseValues(useCase($('useCase').value));
   for (const [k, v] of Object.entries(want)) writeOption(k, v);
