@@ -15,6 +15,7 @@
 //                                                   in this build (they are not bound yet)
 
 import * as gw from 'gyrowave/core';
+import { fitScales } from './config.js';
 
 export const has = { allan: false };
 
@@ -38,23 +39,64 @@ export async function initEngine(module) {
 export const version = () => gw.version();
 export const wavelets = () => Array.from(gw.wavelets());
 
+// Logs are fed to the Rust reader (LogReader) in 4 MiB chunks, as the CLI does, so that
+// only a chunk at a time is copied into wasm memory (which never shrinks) instead of the
+// whole file next to its parsed columns. The result is the same as readLog on the whole
+// file (tests/log.rs checks any chunking). The file itself is read whole first: reading it in
+// slices while parsing, which would overlap the two, measured slower on 2 shared cores
+// (0.72 s instead of 0.55 s for 104 MB), as each slice is a round trip to the browser.
+const CHUNK = 4 << 20;
+
 /**
- * Reads a text log (every numeric column) into
+ * Reads a text log held in memory (every numeric column) into
  * { header, timeColumn|null, timeScale, columns: Map<index, Float64Array>, numericColumns,
- *   rateColumns, rows, dialect, warnings, dataStartLine }.
+ *   rateColumns, rows, dialect, warnings, dataStartLine, sampling, timing }.
  * @throws {Error} a message for the user that names the line and column when it can.
  */
-export function readLog(bytes) {
-  const r = gw.readLog(bytes);
+export function readLog(bytes, readMs = 0) {
+  const t0 = performance.now();
+  const reader = new gw.LogReader({});
+  let r;
+  try {
+    reader.sizeHint(bytes.length);
+    for (let off = 0; off < bytes.length; off += CHUNK) reader.push(bytes.subarray(off, off + CHUNK));
+    r = reader.finish();
+  } finally {
+    reader.free();
+  }
+  return wrapLog(r, bytes, { readMs, parseMs: performance.now() - t0 });
+}
+
+/** readLog for a File (or Blob); its bytes are kept for the CSV download. */
+export async function readLogFile(file) {
+  const t0 = performance.now();
+  const bytes = new Uint8Array(await file.arrayBuffer());
+  return readLog(bytes, performance.now() - t0);
+}
+
+function wrapLog(r, bytes, timing) {
+  const t1 = performance.now();
   const columns = new Map();
   const timeColumn = r.timeColumn ?? null;
   if (timeColumn != null) columns.set(timeColumn, r.timeValues());
   const rateColumns = Array.from(r.rateColumns);
   rateColumns.forEach((c, k) => columns.set(c, r.rateValues(k)));
+  const t2 = performance.now();
+  // The time column's sampling, computed where the column already is (no copy into wasm).
+  let samp = null;
+  if (timeColumn != null) {
+    try {
+      samp = { ok: true, ...r.sampling() };
+    } catch (e) {
+      samp = { ok: false, problem: e.message };
+    }
+  }
   return {
     header: Array.from(r.header), timeColumn, timeScale: r.timeScale, columns,
     numericColumns: [...columns.keys()].sort((a, b) => a - b), rateColumns,
     rows: r.rows, dialect: r.dialect, warnings: Array.from(r.warnings), dataStartLine: r.dataStartLine,
+    sampling: samp,
+    timing: { ...timing, columnsMs: t2 - t1, samplingMs: performance.now() - t2 },
     _native: r, _bytes: bytes,
   };
 }
@@ -102,19 +144,43 @@ export function synthesize({ length, gamma, q, sigmaW2, bias = 0, seed }) {
 }
 
 /**
- * The seed's pipeline on one axis: { signal: Float64Array, model|null, thresholds, warnings }.
- * `model` (rule fractal) is the package's NoiseEstimate: { beta, gamma, sigma2, sigmaW2,
- * logLikelihood, iterations, converged, boundary, warnings, scales: [{ m, count, variance,
- * modelVariance, threshold, used }], method }.
+ * The options the page passes to the package's `denoise` for its configuration `o` (a use
+ * case's preset, if any, and every option of the Advanced disclosure on top of it). This
+ * object goes into the JSON report as it is, so the report says which call made the result.
  */
-export function denoise(signal, { wavelet, level, threshold, rule, detrend }) {
-  const r = gw.denoise(signal, { wavelet, level, threshold, rule, detrend });
+export function denoiseOptions(o) {
+  const d = {};
+  if (o.preset) d.preset = o.preset;
+  Object.assign(d, {
+    wavelet: o.wavelet, level: o.level, threshold: o.threshold, rule: o.rule, transform: o.transform,
+    mode: o.mode, robust: o.robust, noiseLevel: o.noiseLevel, detrend: o.detrend,
+  });
+  const scales = fitScales(o.preset, o.level);
+  if (scales) d.scales = scales;
+  return d;
+}
+
+/** The `estimateNoise` options that go with `denoiseOptions(o)` (same transform and fit). */
+export function estimateOptions(o) {
+  const { wavelet, level, transform, mode, robust, detrend, scales } = denoiseOptions(o);
+  return scales ? { wavelet, level, transform, mode, robust, detrend, scales } : { wavelet, level, transform, mode, robust, detrend };
+}
+
+/**
+ * One axis through the package's `denoise`: { signal: Float64Array, model|null, thresholds,
+ * warnings }. `model` is the package's NoiseEstimate: { beta, gamma, sigma2, sigmaW2,
+ * logLikelihood, iterations, converged, boundary, warnings, scales: [{ m, count, variance,
+ * modelVariance, threshold, used, robustVariance }], method }, or null for a rule that fits
+ * none (universal, level-mad; sure and bayes unless noiseLevel is 'model').
+ */
+export function denoise(signal, o) {
+  const r = gw.denoise(signal, denoiseOptions(o));
   return { signal: r.signal, model: r.model ?? null, thresholds: Array.from(r.thresholds), warnings: Array.from(r.warnings ?? []) };
 }
 
-/** The noise model alone (shown for rules other than fractal too). */
-export function estimateNoise(signal, { wavelet, level, detrend }) {
-  return gw.estimateNoise(signal, { wavelet, level, detrend });
+/** The noise model alone, with the same transform (shown for rules without a model). */
+export function estimateNoise(signal, o) {
+  return gw.estimateNoise(signal, estimateOptions(o));
 }
 
 /** Overlapping Allan deviation { tau, adev, error, count } on the package's default τ grid. */
