@@ -15,14 +15,18 @@
 //! which averaging factors are kept: a point is produced only when its number of terms n
 //! is at least 2, that is 1 ≤ m ≤ (N − 1)/2, so at least 3 samples are needed.
 //!
-//! # Precision
+//! # Precision and speed
 //!
-//! The mean is a compensated (Neumaier) sum. The angle is kept as an unevaluated sum of two
-//! f64 (a running sum plus its accumulated rounding errors, TwoSum), and each second
-//! difference is taken on both parts, so it is accurate to a few ulps of its own size
-//! whatever the record length. The sum of squares is blocked with a compensated outer sum.
-//! Each τ costs O(N); the whole set costs O(N · number of τ) (so `TauSet::All` is O(N²)).
+//! The mean is a compensated (Neumaier) sum. The angle is block-local ([`super::angle`]): one
+//! f64 per point, the sum since the start of its block of 1024 points, plus one exact
+//! double-double offset per block, so a large bias or a long record never reaches the f64
+//! part. Every τ is then summed in one cache-blocked pass over the record
+//! ([`super::sweep`]), whose doc comments bound the error: each second difference is within
+//! u (15 Λ + 2|d|) of exact (u = 2^−53, Λ the largest block-local partial sum), whatever N.
+//! The whole set costs O(N · number of τ) (so `TauSet::All` is O(N²)).
 
+use super::angle::BlockAngle;
+use super::sweep::second_difference_sums;
 use crate::error::{check_signal, unknown_name, Error, Result};
 use serde::Serialize;
 
@@ -202,126 +206,24 @@ pub fn overlapping_adev(rate: &[f64], sample_rate: f64, taus: &TauSet) -> Result
             ),
         });
     }
-    let angle = Angle::new(rate);
+    let angle = BlockAngle::new(rate);
+    let sums = second_difference_sums(&angle, &factors);
     let mut out = AllanDeviation {
         tau: Vec::with_capacity(factors.len()),
         adev: Vec::with_capacity(factors.len()),
         error: Vec::with_capacity(factors.len()),
         count: Vec::with_capacity(factors.len()),
     };
-    for m in factors {
-        let (dev, count) = angle.adev(m);
+    for (m, s) in factors.into_iter().zip(sums) {
+        let count = angle.len() - 2 * m;
+        // θ is in units of τ0, so σ² = τ0² S / (2 τ² n) = S / (2 m² n).
+        let dev = (s / (2.0 * count as f64)).sqrt() / m as f64;
         out.tau.push(m as f64 / sample_rate);
         out.adev.push(dev);
         out.error.push(dev / (count as f64).sqrt());
         out.count.push(count);
     }
     Ok(out)
-}
-
-/// The cumulative angle of the mean-removed samples, in units of τ0 (θ_k / τ0), as a
-/// running sum `hi` plus its accumulated rounding errors `lo`.
-pub(crate) struct Angle {
-    hi: Vec<f64>,
-    lo: Vec<f64>,
-}
-
-impl Angle {
-    pub(crate) fn new(x: &[f64]) -> Angle {
-        // A constant signal has its own value as the exact mean (so the ADEV is exactly 0).
-        let constant = x.iter().all(|&v| v == x[0]);
-        let mean = if constant {
-            x[0]
-        } else {
-            compensated_sum(x.iter().copied()) / x.len() as f64
-        };
-        let mut hi = Vec::with_capacity(x.len() + 1);
-        let mut lo = Vec::with_capacity(x.len() + 1);
-        hi.push(0.0);
-        lo.push(0.0);
-        let (mut s, mut c) = (0.0f64, 0.0f64);
-        for &v in x {
-            let (t, e) = two_sum(s, v - mean);
-            s = t;
-            c += e;
-            hi.push(s);
-            lo.push(c);
-        }
-        Angle { hi, lo }
-    }
-
-    /// (σ(m τ0), number of terms) for 1 ≤ m with at least one term.
-    pub(crate) fn adev(&self, m: usize) -> (f64, usize) {
-        let len = self.hi.len(); // N + 1
-        let count = len - 2 * m;
-        let (h0, h1, h2) = (&self.hi[..count], &self.hi[m..m + count], &self.hi[2 * m..]);
-        let (l0, l1, l2) = (&self.lo[..count], &self.lo[m..m + count], &self.lo[2 * m..]);
-        let mut sum = BlockedSum::default();
-        let mut k = 0;
-        while k < count {
-            let end = (k + BLOCK).min(count);
-            let mut acc = [0.0f64; 4];
-            let mut j = k;
-            while j + 4 <= end {
-                for (lane, a) in acc.iter_mut().enumerate() {
-                    let i = j + lane;
-                    let d =
-                        ((h2[i] - h1[i]) - (h1[i] - h0[i])) + ((l2[i] - l1[i]) - (l1[i] - l0[i]));
-                    *a += d * d;
-                }
-                j += 4;
-            }
-            while j < end {
-                let d = ((h2[j] - h1[j]) - (h1[j] - h0[j])) + ((l2[j] - l1[j]) - (l1[j] - l0[j]));
-                acc[0] += d * d;
-                j += 1;
-            }
-            sum.add((acc[0] + acc[1]) + (acc[2] + acc[3]));
-            k = end;
-        }
-        // θ is in units of τ0, so σ² = τ0² s / (2 τ² n) = s / (2 m² n).
-        let dev = (sum.value() / (2.0 * count as f64)).sqrt() / m as f64;
-        (dev, count)
-    }
-}
-
-/// Terms per inner block of the sum of squares; blocks are combined with compensation.
-const BLOCK: usize = 256;
-
-/// Knuth's TwoSum: s = fl(a + b) and the exact error e, a + b = s + e.
-#[inline]
-pub(crate) fn two_sum(a: f64, b: f64) -> (f64, f64) {
-    let s = a + b;
-    let bb = s - a;
-    let e = (a - (s - bb)) + (b - bb);
-    (s, e)
-}
-
-/// Neumaier-compensated sum accumulator.
-#[derive(Default)]
-pub(crate) struct BlockedSum {
-    s: f64,
-    c: f64,
-}
-
-impl BlockedSum {
-    #[inline]
-    pub(crate) fn add(&mut self, v: f64) {
-        let (s, e) = two_sum(self.s, v);
-        self.s = s;
-        self.c += e;
-    }
-
-    pub(crate) fn value(&self) -> f64 {
-        self.s + self.c
-    }
-}
-
-/// Compensated sum of an iterator.
-pub(crate) fn compensated_sum(it: impl Iterator<Item = f64>) -> f64 {
-    let mut acc = BlockedSum::default();
-    it.for_each(|v| acc.add(v));
-    acc.value()
 }
 
 #[cfg(test)]
@@ -419,13 +321,5 @@ mod tests {
             Err(Error::UnknownName { valid, .. }) => assert_eq!(valid, ["all", "decade", "octave"]),
             other => panic!("{other:?}"),
         }
-    }
-
-    #[test]
-    fn two_sum_is_exact() {
-        let (s, e) = two_sum(1e16, 1.0);
-        assert_eq!(s, 1e16);
-        assert_eq!(e, 1.0);
-        assert_eq!(compensated_sum([1e16, 1.0, -1e16].into_iter()), 1.0);
     }
 }

@@ -36,7 +36,10 @@
 //! ```
 
 pub mod adev;
+mod angle;
+mod compensated;
 mod nnls;
+mod sweep;
 pub mod terms;
 pub mod units;
 

@@ -1,0 +1,151 @@
+//! The sums of squared second differences of the angle for every averaging factor, in one
+//! cache-blocked pass over the block-local angle of [`super::angle`].
+//!
+//! # The pass
+//!
+//! For τ = m τ0 the sum is S(m) = Σ_(k=0)^(n−1) d_k², d_k = θ_(k+2m) − 2θ_(k+m) + θ_k,
+//! n = N + 1 − 2m. Instead of one pass over the record per τ, the k axis is walked once in
+//! chunks of [`BLOCK`] (a block of the angle), and each chunk adds its terms to every S(m):
+//! the chunk at k and the windows at k + m and k + 2m it reads are each a few kB, so a
+//! window read for one τ is often still in cache when another τ (or the next chunk) wants
+//! it, instead of the whole record streaming through the cache once per τ.
+//!
+//! Within a chunk and for one m, the three points fall in blocks b0, b1, b2 that change only
+//! where k + m or k + 2m crosses a block start, so the chunk splits into at most three
+//! segments; on each, with C = O_(b2) − 2 O_(b1) + O_(b0) (double-double, then rounded),
+//!
+//! ```text
+//! d̂_k = fl(fl(fl(L_(k+2m) − 2 L_(k+m)) + L_k) + fl(C))
+//! ```
+//!
+//! and C = 0 exactly when the three blocks coincide.
+//!
+//! # Error bound
+//!
+//! With u = 2^−53 and Λ the largest block-local partial sum ([`super::angle`]; at most
+//! (B − 1) max|y|, B = [`BLOCK`]): the three L̂ carry at most 4uΛ (weights 1, 2, 1), the
+//! two roundings of the L combination (magnitudes ≤ 3Λ, 4Λ) at most 7uΛ, fl(C) at most
+//! u(|d| + 4Λ) since |C| ≤ |d| + 4Λ, and the last addition u|d|, so
+//!
+//! ```text
+//! |d̂_k − d_k| ≤ u (15 Λ + 2 |d_k|) + O(u²)
+//! ```
+//!
+//! whatever the record length and whatever the bias (both only enter the exact offsets).
+//! Squared and summed (Cauchy–Schwarz, Σ|d| ≤ √n ‖d‖), with d_rms = √(S/n):
+//!
+//! ```text
+//! |Ŝ − S| / S ≤ 30 u Λ / d_rms + 4u + (64 + 4) u
+//! ```
+//!
+//! the last term being the sum of squares itself: 16 lanes of at most 64 terms each per
+//! segment, added pairwise, and the segments added with Neumaier compensation. For white
+//! noise Λ ≈ 4√B σ = 128σ and d_rms ≥ √2 σ (m = 1), a bound of about 3e−13 on S (1.5e−13
+//! on σ); the observed errors against allantools and an exact oracle are ~1e−15. The bound
+//! grows only where d_rms ≪ Λ / 10^4, e.g. a rate random walk read at m = 1 with steps
+//! 10^−4 of its excursion over a block. The previous (double-double angle) kernel was
+//! accurate to a few ulps of d_k outright, at twice the memory and about four times the
+//! arithmetic per term.
+
+use super::angle::{BlockAngle, BLOCK};
+use super::compensated::BlockedSum;
+
+/// S(m) (in units of τ0², i.e. of the angle L) for every m of `factors`, which must be
+/// sorted increasing, ≥ 1, and leave at least one term: 2m < `angle.len()`.
+pub(crate) fn second_difference_sums(angle: &BlockAngle, factors: &[usize]) -> Vec<f64> {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        // SAFETY: the processor has AVX2 and FMA (checked just above).
+        return unsafe { sums_avx2(angle, factors) };
+    }
+    sums::<false>(angle, factors)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn sums_avx2(angle: &BlockAngle, factors: &[usize]) -> Vec<f64> {
+    sums::<true>(angle, factors)
+}
+
+#[inline(always)]
+fn sums<const FMA: bool>(angle: &BlockAngle, factors: &[usize]) -> Vec<f64> {
+    let (l, offset) = (&angle.local[..], &angle.offset[..]);
+    let len = l.len();
+    let mut sums = vec![BlockedSum::default(); factors.len()];
+    let Some(&shortest) = factors.first() else {
+        return Vec::new();
+    };
+    let longest = len - 2 * shortest;
+    let mut k0 = 0;
+    while k0 < longest {
+        let o0 = offset[k0 / BLOCK];
+        for (sum, &m) in sums.iter_mut().zip(factors) {
+            let count = len - 2 * m;
+            if count <= k0 {
+                break; // the factors increase, so the counts decrease
+            }
+            let end = count.min(k0 + BLOCK);
+            let mut k = k0;
+            while k < end {
+                let (b1, b2) = ((k + m) / BLOCK, (k + 2 * m) / BLOCK);
+                let e = end.min((b1 + 1) * BLOCK - m).min((b2 + 1) * BLOCK - 2 * m);
+                let c = offset[b2].add(offset[b1].twice().neg()).add(o0).value();
+                sum.add(sum_squares::<FMA>(
+                    &l[k..e],
+                    &l[k + m..e + m],
+                    &l[k + 2 * m..e + 2 * m],
+                    c,
+                ));
+                k = e;
+            }
+        }
+        k0 += BLOCK;
+    }
+    sums.iter().map(BlockedSum::value).collect()
+}
+
+/// Lanes of the sum of squares (at most BLOCK / LANES = 64 terms per lane and call).
+const LANES: usize = 16;
+
+/// Σ_i ((c_i − 2 b_i) + a_i + offset)², in [`LANES`] lanes added pairwise. The slices have
+/// the same length.
+#[inline(always)]
+fn sum_squares<const FMA: bool>(a: &[f64], b: &[f64], c: &[f64], offset: f64) -> f64 {
+    let n = a.len();
+    let (b, c) = (&b[..n], &c[..n]);
+    let mut acc = [0.0f64; LANES];
+    let (ac, bc, cc) = (
+        a.chunks_exact(LANES),
+        b.chunks_exact(LANES),
+        c.chunks_exact(LANES),
+    );
+    let (ar, br, cr) = (ac.remainder(), bc.remainder(), cc.remainder());
+    for ((x, y), z) in ac.zip(bc).zip(cc) {
+        for l in 0..LANES {
+            let d = ((z[l] - 2.0 * y[l]) + x[l]) + offset;
+            acc[l] = madd::<FMA>(d, d, acc[l]);
+        }
+    }
+    for (l, ((x, y), z)) in ar.iter().zip(br).zip(cr).enumerate() {
+        let d = ((z - 2.0 * y) + x) + offset;
+        acc[l] = madd::<FMA>(d, d, acc[l]);
+    }
+    let mut w = LANES;
+    while w > 1 {
+        w /= 2;
+        for l in 0..w {
+            acc[l] += acc[l + w];
+        }
+    }
+    acc[0]
+}
+
+/// a·b + c, fused (one rounding) when FMA is set.
+#[inline(always)]
+fn madd<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
+    if FMA {
+        a.mul_add(b, c)
+    } else {
+        a * b + c
+    }
+}
