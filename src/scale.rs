@@ -17,7 +17,11 @@ const RANGE_MAX: f64 = 2.037035976334486e90;
 /// [2^−300, 2^300] or the signal is all zeros, otherwise the binary exponent of max |x|.
 /// `x` must be finite.
 pub(crate) fn exponent(x: &[f64]) -> i32 {
-    let m = x.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    exponent_of_max(x.iter().fold(0.0f64, |a, v| a.max(v.abs())))
+}
+
+/// [`exponent`] from the largest |sample| `m` when it is already known.
+pub(crate) fn exponent_of_max(m: f64) -> i32 {
     if m == 0.0 || !m.is_finite() || (RANGE_MIN..=RANGE_MAX).contains(&m) {
         return 0;
     }

@@ -26,6 +26,7 @@
 //! The whole set costs O(N · number of τ) (so `TauSet::All` is O(N²)).
 
 use super::angle::BlockAngle;
+use super::prepass::summarize;
 use super::sweep::second_difference_sums;
 use crate::error::{check_signal, unknown_name, Error, Result};
 use serde::Serialize;
@@ -168,10 +169,18 @@ impl AllanDeviation {
 /// - [`Error::InvalidParameter`] (`taus`) for an empty or non-finite explicit list, or when
 ///   no τ is left after rounding and dropping (for example all too large).
 pub fn overlapping_adev(rate: &[f64], sample_rate: f64, taus: &TauSet) -> Result<AllanDeviation> {
-    check_signal(rate)?;
+    if rate.is_empty() {
+        check_signal(rate)?;
+    }
+    // One pass for the checks of `check_signal`, the largest |x|, constancy and the sum.
+    let summary = summarize(rate);
+    if !summary.valid {
+        // The same condition as `check_signal`, which names the first bad sample.
+        check_signal(rate)?;
+    }
     // Rates far from 1 (|x| up to 1e300, subnormals) are scaled by an exact power of two so
     // that the squares cannot overflow or underflow (see crate::scale).
-    let k = crate::scale::exponent(rate);
+    let k = crate::scale::exponent_of_max(summary.max_abs);
     if k != 0 {
         let mut a = overlapping_adev(&crate::scale::scaled(rate, -k), sample_rate, taus)?;
         crate::scale::apply(&mut a.adev, k);
@@ -206,7 +215,13 @@ pub fn overlapping_adev(rate: &[f64], sample_rate: f64, taus: &TauSet) -> Result
             ),
         });
     }
-    let angle = BlockAngle::new(rate);
+    // A constant signal has its own value as the exact mean (so the ADEV is exactly 0).
+    let mean = if summary.constant {
+        rate[0]
+    } else {
+        summary.sum / n as f64
+    };
+    let angle = BlockAngle::new(rate, mean);
     let sums = second_difference_sums(&angle, &factors);
     let mut out = AllanDeviation {
         tau: Vec::with_capacity(factors.len()),

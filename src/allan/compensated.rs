@@ -41,13 +41,6 @@ impl BlockedSum {
     }
 }
 
-/// Compensated sum of an iterator.
-pub(crate) fn compensated_sum(it: impl Iterator<Item = f64>) -> f64 {
-    let mut acc = BlockedSum::default();
-    it.for_each(|v| acc.add(v));
-    acc.value()
-}
-
 /// A double-double: the value hi + lo, kept normalized (|lo| ≤ ulp(hi)/2) by [`Dd::add`].
 /// Sums and differences of these are exact to about u² of the operands (u = 2^−53).
 #[derive(Default, Clone, Copy, Debug, PartialEq)]
@@ -109,7 +102,9 @@ mod tests {
         let (s, e) = two_sum(1e16, 1.0);
         assert_eq!(s, 1e16);
         assert_eq!(e, 1.0);
-        assert_eq!(compensated_sum([1e16, 1.0, -1e16].into_iter()), 1.0);
+        let mut acc = BlockedSum::default();
+        [1e16, 1.0, -1e16].iter().for_each(|&v| acc.add(v));
+        assert_eq!(acc.value(), 1.0);
     }
 
     #[test]

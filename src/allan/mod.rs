@@ -38,7 +38,9 @@
 pub mod adev;
 mod angle;
 mod compensated;
+mod kernel;
 mod nnls;
+mod prepass;
 mod sweep;
 pub mod terms;
 pub mod units;

@@ -38,8 +38,8 @@
 //! |Ŝ − S| / S ≤ 30 u Λ / d_rms + 4u + (64 + 4) u
 //! ```
 //!
-//! the last term being the sum of squares itself: 16 lanes of at most 64 terms each per
-//! segment, added pairwise, and the segments added with Neumaier compensation. For white
+//! the last term being the sum of squares itself: runs of at most [`RUN`] terms summed in
+//! lanes of at most 64 ([`super::kernel`]), the runs added with Neumaier compensation. For white
 //! noise Λ ≈ 4√B σ = 128σ and d_rms ≥ √2 σ (m = 1), a bound of about 3e−13 on S (1.5e−13
 //! on σ); the observed errors against allantools and an exact oracle are ~1e−15. The bound
 //! grows only where d_rms ≪ Λ / 10^4, e.g. a rate random walk read at m = 1 with steps
@@ -58,17 +58,29 @@ pub(crate) fn second_difference_sums(angle: &BlockAngle, factors: &[usize]) -> V
         // SAFETY: the processor has AVX2 and FMA (checked just above).
         return unsafe { sums_avx2(angle, factors) };
     }
-    sums::<false>(angle, factors)
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    return sums(angle, factors, super::kernel::sum_squares_simd128);
+    #[allow(unreachable_code)]
+    sums(angle, factors, super::kernel::sum_squares)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 unsafe fn sums_avx2(angle: &BlockAngle, factors: &[usize]) -> Vec<f64> {
-    sums::<true>(angle, factors)
+    // SAFETY: this function only runs where AVX2 and FMA are available.
+    sums(angle, factors, |a, b, c, o| unsafe {
+        super::kernel::sum_squares_avx2(a, b, c, o)
+    })
 }
 
+/// The pass, with `kernel(a, b, c, offset)` = Σ_i ((c_i − 2 b_i) + a_i + offset)² over
+/// slices of equal length at most [`RUN`].
 #[inline(always)]
-fn sums<const FMA: bool>(angle: &BlockAngle, factors: &[usize]) -> Vec<f64> {
+fn sums(
+    angle: &BlockAngle,
+    factors: &[usize],
+    kernel: impl Fn(&[f64], &[f64], &[f64], f64) -> f64,
+) -> Vec<f64> {
     let (l, offset) = (&angle.local[..], &angle.offset[..]);
     let len = l.len();
     let mut sums = vec![BlockedSum::default(); factors.len()];
@@ -90,13 +102,16 @@ fn sums<const FMA: bool>(angle: &BlockAngle, factors: &[usize]) -> Vec<f64> {
                 let (b1, b2) = ((k + m) / BLOCK, (k + 2 * m) / BLOCK);
                 let e = end.min((b1 + 1) * BLOCK - m).min((b2 + 1) * BLOCK - 2 * m);
                 let c = offset[b2].add(offset[b1].twice().neg()).add(o0).value();
-                sum.add(sum_squares::<FMA>(
-                    &l[k..e],
-                    &l[k + m..e + m],
-                    &l[k + 2 * m..e + 2 * m],
-                    c,
-                ));
-                k = e;
+                while k < e {
+                    let r = e.min(k + RUN);
+                    sum.add(kernel(
+                        &l[k..r],
+                        &l[k + m..r + m],
+                        &l[k + 2 * m..r + 2 * m],
+                        c,
+                    ));
+                    k = r;
+                }
             }
         }
         k0 += BLOCK;
@@ -104,48 +119,5 @@ fn sums<const FMA: bool>(angle: &BlockAngle, factors: &[usize]) -> Vec<f64> {
     sums.iter().map(BlockedSum::value).collect()
 }
 
-/// Lanes of the sum of squares (at most BLOCK / LANES = 64 terms per lane and call).
-const LANES: usize = 16;
-
-/// Σ_i ((c_i − 2 b_i) + a_i + offset)², in [`LANES`] lanes added pairwise. The slices have
-/// the same length.
-#[inline(always)]
-fn sum_squares<const FMA: bool>(a: &[f64], b: &[f64], c: &[f64], offset: f64) -> f64 {
-    let n = a.len();
-    let (b, c) = (&b[..n], &c[..n]);
-    let mut acc = [0.0f64; LANES];
-    let (ac, bc, cc) = (
-        a.chunks_exact(LANES),
-        b.chunks_exact(LANES),
-        c.chunks_exact(LANES),
-    );
-    let (ar, br, cr) = (ac.remainder(), bc.remainder(), cc.remainder());
-    for ((x, y), z) in ac.zip(bc).zip(cc) {
-        for l in 0..LANES {
-            let d = ((z[l] - 2.0 * y[l]) + x[l]) + offset;
-            acc[l] = madd::<FMA>(d, d, acc[l]);
-        }
-    }
-    for (l, ((x, y), z)) in ar.iter().zip(br).zip(cr).enumerate() {
-        let d = ((z - 2.0 * y) + x) + offset;
-        acc[l] = madd::<FMA>(d, d, acc[l]);
-    }
-    let mut w = LANES;
-    while w > 1 {
-        w /= 2;
-        for l in 0..w {
-            acc[l] += acc[l + w];
-        }
-    }
-    acc[0]
-}
-
-/// a·b + c, fused (one rounding) when FMA is set.
-#[inline(always)]
-fn madd<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
-    if FMA {
-        a.mul_add(b, c)
-    } else {
-        a * b + c
-    }
-}
+/// Terms per kernel call: each call's plain sum is added to S(m) with compensation.
+pub(crate) const RUN: usize = 256;
