@@ -174,13 +174,16 @@ pub fn overlapping_adev(rate: &[f64], sample_rate: f64, taus: &TauSet) -> Result
     }
     // One pass for the checks of `check_signal`, the largest |x|, constancy and the sum.
     let summary = summarize(rate);
-    if !summary.valid {
-        // The same condition as `check_signal`, which names the first bad sample.
-        check_signal(rate)?;
-    }
     // Rates far from 1 (|x| up to 1e300, subnormals) are scaled by an exact power of two so
     // that the squares cannot overflow or underflow (see crate::scale).
-    let k = crate::scale::exponent_of_max(summary.max_abs);
+    let k = if summary.valid {
+        crate::scale::exponent_of_max(summary.max_abs)
+    } else {
+        // A NaN, ±∞ or too large sample: `check_signal` names the first. Otherwise the sum
+        // overflowed, which takes samples near 1e300 (far above 2^300, so they are scaled).
+        check_signal(rate)?;
+        crate::scale::exponent(rate)
+    };
     if k != 0 {
         let mut a = overlapping_adev(&crate::scale::scaled(rate, -k), sample_rate, taus)?;
         crate::scale::apply(&mut a.adev, k);

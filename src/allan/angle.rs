@@ -49,12 +49,20 @@ impl BlockAngle {
         // GROUP blocks at a time in lockstep (their running sums are independent chains),
         // then the full blocks left over, then the last one.
         let span = GROUP * BLOCK;
+        #[cfg(target_arch = "x86_64")]
+        let avx2 = std::arch::is_x86_feature_detected!("avx2");
         let grouped = full / GROUP * span;
         for ((out, xg), t) in head[..grouped]
             .chunks_exact_mut(span)
             .zip(x_head.chunks_exact(span))
             .zip(totals.chunks_exact_mut(GROUP))
         {
+            #[cfg(target_arch = "x86_64")]
+            if avx2 {
+                // SAFETY: the processor has AVX2 (checked above).
+                unsafe { lockstep_avx2(out, xg, t, mean) };
+                continue;
+            }
             lockstep(out, xg, t, mean);
         }
         for ((out, xb), t) in head[grouped..]
@@ -126,6 +134,86 @@ fn lockstep(out: &mut [f64], xg: &[f64], totals: &mut [Dd], mean: f64) {
     }
 }
 
+/// [`lockstep`] with the GROUP = 4 blocks as the lanes of an AVX vector: four samples of
+/// each block are loaded, transposed 4 × 4, summed one step at a time, and transposed
+/// back. Bit for bit the result of [`lockstep`].
+///
+/// # Safety
+/// The processor must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn lockstep_avx2(out: &mut [f64], xg: &[f64], totals: &mut [Dd], mean: f64) {
+    use std::arch::x86_64::*;
+    #[inline(always)]
+    fn transpose(r: [__m256d; 4]) -> [__m256d; 4] {
+        // SAFETY: plain register shuffles; the caller has AVX2.
+        unsafe {
+            let t0 = _mm256_unpacklo_pd(r[0], r[1]);
+            let t1 = _mm256_unpackhi_pd(r[0], r[1]);
+            let t2 = _mm256_unpacklo_pd(r[2], r[3]);
+            let t3 = _mm256_unpackhi_pd(r[2], r[3]);
+            [
+                _mm256_permute2f128_pd(t0, t2, 0x20),
+                _mm256_permute2f128_pd(t1, t3, 0x20),
+                _mm256_permute2f128_pd(t0, t2, 0x31),
+                _mm256_permute2f128_pd(t1, t3, 0x31),
+            ]
+        }
+    }
+    const _: () = assert!(GROUP == 4 && BLOCK % 4 == 0);
+    assert!(out.len() == GROUP * BLOCK && xg.len() == GROUP * BLOCK && totals.len() == GROUP);
+    let (po, px) = (out.as_mut_ptr(), xg.as_ptr());
+    let mu = _mm256_set1_pd(mean);
+    let (mut s, mut c) = (_mm256_setzero_pd(), _mm256_setzero_pd());
+    let mut t = 0;
+    while t < BLOCK {
+        // SAFETY: g B + t + 4 ≤ GROUP B for every g < 4 and t ≤ B − 4.
+        let rows = unsafe { [0, 1, 2, 3].map(|g| _mm256_loadu_pd(px.add(g * BLOCK + t))) };
+        let mut vals = transpose(rows);
+        for v in vals.iter_mut() {
+            // acc.add(x − mean), then acc.value(), in each lane.
+            let y = _mm256_sub_pd(*v, mu);
+            let sum = _mm256_add_pd(s, y);
+            let bb = _mm256_sub_pd(sum, s);
+            let e = _mm256_add_pd(
+                _mm256_sub_pd(s, _mm256_sub_pd(sum, bb)),
+                _mm256_sub_pd(y, bb),
+            );
+            s = sum;
+            c = _mm256_add_pd(c, e);
+            *v = _mm256_add_pd(s, c);
+        }
+        // Sample t + j of block g gives point t + j + 1; the last sample of a block only
+        // completes its total (point B is the next block's first, which stays 0).
+        let rows = transpose(vals);
+        for (g, row) in rows.iter().enumerate() {
+            let at = g * BLOCK + t + 1;
+            if t + 4 < BLOCK {
+                // SAFETY: at + 4 ≤ g B + B ≤ GROUP B.
+                unsafe { _mm256_storeu_pd(po.add(at), *row) };
+            } else {
+                let mut tmp = [0.0f64; 4];
+                // SAFETY: tmp holds four values.
+                unsafe { _mm256_storeu_pd(tmp.as_mut_ptr(), *row) };
+                out[at..at + 3].copy_from_slice(&tmp[..3]);
+            }
+        }
+        t += 4;
+    }
+    let (mut hi, mut lo) = ([0.0f64; 4], [0.0f64; 4]);
+    // SAFETY: both arrays hold four values.
+    unsafe {
+        _mm256_storeu_pd(hi.as_mut_ptr(), s);
+        _mm256_storeu_pd(lo.as_mut_ptr(), c);
+    }
+    for (g, total) in totals.iter_mut().enumerate() {
+        *total = Dd {
+            hi: hi[g],
+            lo: lo[g],
+        };
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -149,6 +237,35 @@ mod tests {
             if let Some(v) = x.get(j) {
                 theta += v - mean;
             }
+        }
+    }
+
+    #[test]
+    fn lockstep_paths_equal_block_by_block_sums_bit_for_bit() {
+        let x: Vec<f64> = (0..GROUP * BLOCK)
+            .map(|i| ((i as f64) * 0.613).sin() * 1e3 + 1e4)
+            .collect();
+        let mean = 1e4 + 0.123;
+        let mut want = vec![0.0; GROUP * BLOCK];
+        let mut want_totals = [Dd::default(); GROUP];
+        for ((o, xb), t) in want
+            .chunks_exact_mut(BLOCK)
+            .zip(x.chunks_exact(BLOCK))
+            .zip(&mut want_totals)
+        {
+            *t = local_sums(o, xb, mean);
+        }
+        let mut got = vec![0.0; GROUP * BLOCK];
+        let mut totals = [Dd::default(); GROUP];
+        lockstep(&mut got, &x, &mut totals, mean);
+        assert_eq!((&got, &totals), (&want, &want_totals));
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            let mut got = vec![0.0; GROUP * BLOCK];
+            let mut totals = [Dd::default(); GROUP];
+            // SAFETY: checked just above.
+            unsafe { lockstep_avx2(&mut got, &x, &mut totals, mean) };
+            assert_eq!((&got, &totals), (&want, &want_totals));
         }
     }
 

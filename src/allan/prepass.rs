@@ -2,7 +2,8 @@
 //! angle: whether every sample is finite and within ±[`MAX_MAGNITUDE`] (the condition of
 //! [`crate::error::check_signal`]), the largest |sample| (for [`crate::scale`]), whether
 //! the signal is constant, and its compensated sum (for the mean). Eight lanes of
-//! branch-free arithmetic, so it vectorizes (AVX2 natively when the processor has it).
+//! branch-free arithmetic (running maximum, minimum and TwoSum), so it vectorizes (AVX2
+//! natively when the processor has it).
 
 use super::compensated::{two_sum, BlockedSum};
 use crate::error::MAX_MAGNITUDE;
@@ -10,8 +11,8 @@ use crate::error::MAX_MAGNITUDE;
 /// What [`summarize`] found.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Summary {
-    /// Every sample is finite and within ±[`MAX_MAGNITUDE`]. When false, the other fields
-    /// are meaningless.
+    /// Every sample is finite and within ±[`MAX_MAGNITUDE`], and their sum is finite. When
+    /// false, the other fields are meaningless.
     pub(crate) valid: bool,
     /// The largest |sample|.
     pub(crate) max_abs: f64,
@@ -34,49 +35,116 @@ pub(crate) fn summarize(x: &[f64]) -> Summary {
     summarize_lanes(x)
 }
 
+/// [`summarize_lanes`] with the eight lanes as two AVX vectors, the same operations in the
+/// same order per lane.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn summarize_avx2(x: &[f64]) -> Summary {
-    summarize_lanes(x)
+    use std::arch::x86_64::*;
+    let first = _mm256_set1_pd(x[0]);
+    let zero = _mm256_setzero_pd();
+    let (mut s, mut c, mut hi, mut lo) = ([zero; 2], [zero; 2], [first; 2], [first; 2]);
+    let chunks = x.chunks_exact(LANES);
+    let rest = chunks.remainder();
+    for ch in chunks {
+        for h in 0..2 {
+            // SAFETY: the chunk holds 8 values, 4h + 4 ≤ 8.
+            let v = unsafe { _mm256_loadu_pd(ch.as_ptr().add(4 * h)) };
+            // max/min pd return the second operand when the first is not greater/less.
+            hi[h] = _mm256_max_pd(v, hi[h]);
+            lo[h] = _mm256_min_pd(v, lo[h]);
+            let t = _mm256_add_pd(s[h], v);
+            let bb = _mm256_sub_pd(t, s[h]);
+            let e = _mm256_add_pd(
+                _mm256_sub_pd(s[h], _mm256_sub_pd(t, bb)),
+                _mm256_sub_pd(v, bb),
+            );
+            s[h] = t;
+            c[h] = _mm256_add_pd(c[h], e);
+        }
+    }
+    let mut st = Lanes {
+        s: [0.0; LANES],
+        c: [0.0; LANES],
+        hi: [0.0; LANES],
+        lo: [0.0; LANES],
+    };
+    for h in 0..2 {
+        // SAFETY: each array holds two vectors of four.
+        unsafe {
+            _mm256_storeu_pd(st.s.as_mut_ptr().add(4 * h), s[h]);
+            _mm256_storeu_pd(st.c.as_mut_ptr().add(4 * h), c[h]);
+            _mm256_storeu_pd(st.hi.as_mut_ptr().add(4 * h), hi[h]);
+            _mm256_storeu_pd(st.lo.as_mut_ptr().add(4 * h), lo[h]);
+        }
+    }
+    st.step(rest);
+    st.finish(x[0])
+}
+
+/// Running per-lane state of [`summarize_lanes`].
+struct Lanes {
+    s: [f64; LANES],
+    c: [f64; LANES],
+    hi: [f64; LANES],
+    lo: [f64; LANES],
+}
+
+impl Lanes {
+    /// Samples into lanes 0 .. ch.len() (at most LANES).
+    #[inline(always)]
+    fn step(&mut self, ch: &[f64]) {
+        for (l, &v) in ch.iter().enumerate() {
+            // Selects, not f64::max/min: maxpd/minpd. NaN is caught by the sum instead.
+            self.hi[l] = if v > self.hi[l] { v } else { self.hi[l] };
+            self.lo[l] = if v < self.lo[l] { v } else { self.lo[l] };
+            let (t, e) = two_sum(self.s[l], v);
+            self.s[l] = t;
+            self.c[l] += e;
+        }
+    }
+
+    /// The summary of the samples seen (`first` being the first of them).
+    fn finish(&self, first: f64) -> Summary {
+        let mut sum = BlockedSum::default();
+        self.s.iter().chain(&self.c).for_each(|&v| sum.add(v));
+        let top = self
+            .hi
+            .iter()
+            .fold(first, |a, &v| if v > a { v } else { a });
+        let bottom = self
+            .lo
+            .iter()
+            .fold(first, |a, &v| if v < a { v } else { a });
+        let max_abs = top.abs().max(bottom.abs());
+        let sum = sum.value();
+        Summary {
+            // A NaN or ±∞ sample makes the lane sums NaN or ±∞; so would (finite) samples
+            // whose sum overflows, which `check_signal` then lets through.
+            valid: max_abs <= MAX_MAGNITUDE && sum.is_finite(),
+            max_abs,
+            constant: top == bottom,
+            sum,
+        }
+    }
 }
 
 #[inline(always)]
 fn summarize_lanes(x: &[f64]) -> Summary {
     let first = x[0];
-    let mut s = [0.0f64; LANES];
-    let mut c = [0.0f64; LANES];
-    let mut top = [0.0f64; LANES];
-    // Flags as 0.0 / 1.0 maxima, which vectorize where bool arrays may not.
-    let mut bad = [0.0f64; LANES];
-    let mut differs = [0.0f64; LANES];
+    let mut st = Lanes {
+        s: [0.0; LANES],
+        c: [0.0; LANES],
+        hi: [first; LANES],
+        lo: [first; LANES],
+    };
     let chunks = x.chunks_exact(LANES);
     let rest = chunks.remainder();
-    let mut step = |l: usize, v: f64| {
-        let a = v.abs();
-        // NaN fails `a <= MAX_MAGNITUDE`, so it is caught here whatever `top` does with it.
-        bad[l] = if a <= MAX_MAGNITUDE { bad[l] } else { 1.0 };
-        differs[l] = if v == first { differs[l] } else { 1.0 };
-        top[l] = if a > top[l] { a } else { top[l] };
-        let (t, e) = two_sum(s[l], v);
-        s[l] = t;
-        c[l] += e;
-    };
     for ch in chunks {
-        for (l, &v) in ch.iter().enumerate() {
-            step(l, v);
-        }
+        st.step(ch);
     }
-    for (l, &v) in rest.iter().enumerate() {
-        step(l, v);
-    }
-    let mut sum = BlockedSum::default();
-    s.iter().chain(&c).for_each(|&v| sum.add(v));
-    Summary {
-        valid: bad.iter().all(|&b| b == 0.0),
-        max_abs: top.iter().fold(0.0f64, |a, &v| if v > a { v } else { a }),
-        constant: differs.iter().all(|&d| d == 0.0),
-        sum: sum.value(),
-    }
+    st.step(rest);
+    st.finish(first)
 }
 
 #[cfg(test)]
