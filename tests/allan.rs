@@ -136,6 +136,114 @@ fn golden_large_bias_equals_the_mean_removed_reference() {
     }
 }
 
+// ---------------------------------------------------------------- naive oracle
+
+/// The overlapping Allan deviation at τ = m τ0 computed directly on the rate, O(n m): each
+/// term is the difference of the sums of two adjacent windows of m samples, taken as one
+/// Neumaier-compensated sum of ±x (no mean removed, no cumulative angle), so each term is
+/// within about one rounding of exact even under a bias 10^9 times the noise.
+fn naive_adev(x: &[f64], m: usize) -> f64 {
+    let n = x.len();
+    let count = n + 1 - 2 * m;
+    let (mut total, mut total_c) = (0.0f64, 0.0f64);
+    for k in 0..count {
+        let (mut s, mut c) = (0.0f64, 0.0f64);
+        let terms = x[k + m..k + 2 * m]
+            .iter()
+            .copied()
+            .chain(x[k..k + m].iter().map(|v| -v));
+        for v in terms {
+            let t = s + v;
+            c += if s.abs() >= v.abs() {
+                (s - t) + v
+            } else {
+                (v - t) + s
+            };
+            s = t;
+        }
+        let d = s + c;
+        let t = total + d * d;
+        total_c += (total - t) + d * d;
+        total = t;
+    }
+    ((total + total_c) / (2.0 * count as f64)).sqrt() / m as f64
+}
+
+/// Largest relative difference of `overlapping_adev` from [`naive_adev`] over `taus`.
+fn against_naive(what: &str, x: &[f64], taus: &TauSet) -> f64 {
+    let a = overlapping_adev(x, 1.0, taus).unwrap();
+    let mut worst: f64 = 0.0;
+    for (&tau, &dev) in a.tau.iter().zip(&a.adev) {
+        let m = tau as usize;
+        let want = naive_adev(x, m);
+        let rel = (dev - want).abs() / want;
+        assert!(
+            rel <= 1e-12,
+            "{what}: m = {m}: {dev} vs naive {want} (rel {rel:e})"
+        );
+        worst = worst.max(rel);
+    }
+    eprintln!(
+        "{what}: {} taus, max relative error vs naive {worst:.2e}",
+        a.len()
+    );
+    worst
+}
+
+fn synth(length: usize, gamma: f64, q: f64, sigma_w2: f64, bias: f64, seed: u64) -> Vec<f64> {
+    let p = SynthParams {
+        length,
+        gamma,
+        q,
+        sigma_w2,
+        bias,
+        seed,
+    };
+    synthesize(&p).unwrap()
+}
+
+/// Factors on both sides of the angle's block boundaries (blocks of 1024 points), where the
+/// three points of a term fall in different blocks.
+fn boundary_taus() -> TauSet {
+    TauSet::Explicit(vec![
+        1.0, 2.0, 3.0, 7.0, 511.0, 1023.0, 1024.0, 1025.0, 2047.0, 2500.0,
+    ])
+}
+
+#[test]
+fn equals_the_naive_oracle_on_random_signals() {
+    for (seed, gamma, q, w) in [(1, 0.0, 0.0, 1.0), (2, 1.0, 1.0, 0.1), (3, 2.0, 1e-4, 1e-6)] {
+        let x = synth(6000, gamma, q, w, 0.0, seed);
+        let what = format!("γ = {gamma}, seed {seed}");
+        against_naive(&format!("{what}, octave"), &x, &TauSet::Octave);
+        against_naive(&format!("{what}, decade"), &x, &TauSet::Decade);
+        against_naive(&format!("{what}, block edges"), &x, &boundary_taus());
+    }
+    // Short records: every length and every factor.
+    for n in [3, 4, 5, 17, 64] {
+        against_naive(
+            &format!("n = {n}, all"),
+            &synth(n, 1.0, 1.0, 1.0, 0.3, n as u64),
+            &TauSet::All,
+        );
+    }
+}
+
+#[test]
+fn equals_the_naive_oracle_under_a_large_bias() {
+    // A bias 10^9 times the noise, over twenty blocks of the angle: a plain cumulative sum
+    // would keep no digit of the second differences.
+    let x = synth(20_000, 1.0, 1e-6, 1e-6, 1e6, 7);
+    against_naive("bias 1e6 + noise 1e-3, octave", &x, &TauSet::Octave);
+    against_naive("bias 1e6 + noise 1e-3, block edges", &x, &boundary_taus());
+    // Negative, and far larger than the noise again.
+    let y: Vec<f64> = synth(5000, 0.0, 0.0, 1.0, 0.0, 8)
+        .iter()
+        .map(|v| v - 3e8)
+        .collect();
+    against_naive("bias −3e8 + white noise, octave", &y, &TauSet::Octave);
+}
+
 // ---------------------------------------------------------------- known noise terms
 
 fn terms_of(gamma: f64, q: f64, sigma_w2: f64, length: usize, fs: f64, seed: u64) -> NoiseReport {

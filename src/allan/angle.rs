@@ -17,7 +17,8 @@
 //! deviation σ). The offsets are running double-double sums of the exact block totals, so
 //! they carry no error that matters (O(N u²) Σ|y|): what a large bias or a long record
 //! costs a plain cumulative sum is confined to O. See [`super::sweep`] for what this gives
-//! on a second difference.
+//! on a second difference. (Each y_i = fl(x_i − x̄) is itself one rounding, u |y_i|, as in any
+//! mean removal; it is exact when x_i is within a factor 2 of x̄, as under a large bias.)
 
 use super::compensated::{BlockedSum, Dd};
 

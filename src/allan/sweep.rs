@@ -32,20 +32,23 @@
 //! ```
 //!
 //! whatever the record length and whatever the bias (both only enter the exact offsets).
-//! Squared and summed (Cauchy–Schwarz, Σ|d| ≤ √n ‖d‖), with d_rms = √(S/n):
+//! Squared and summed (|d̂² − d²| ≤ |d̂ − d| (2|d| + |d̂ − d|), then Cauchy–Schwarz,
+//! Σ|d| ≤ √(n S)), with d_rms = √(S/n):
 //!
 //! ```text
-//! |Ŝ − S| / S ≤ 30 u Λ / d_rms + 4u + (64 + 4) u
+//! |Ŝ − S| / S ≤ 30 u Λ / d_rms + 4u + 70u
 //! ```
 //!
 //! the last term being the sum of squares itself: runs of at most [`RUN`] terms summed in
-//! lanes of at most 64 ([`super::kernel`]), the runs added with Neumaier compensation. For white
-//! noise Λ ≈ 4√B σ = 128σ and d_rms ≥ √2 σ (m = 1), a bound of about 3e−13 on S (1.5e−13
-//! on σ); the observed errors against allantools and an exact oracle are ~1e−15. The bound
-//! grows only where d_rms ≪ Λ / 10^4, e.g. a rate random walk read at m = 1 with steps
-//! 10^−4 of its excursion over a block. The previous (double-double angle) kernel was
-//! accurate to a few ulps of d_k outright, at twice the memory and about four times the
-//! arithmetic per term.
+//! lanes of at most 64 ([`super::kernel`]), the runs added with Neumaier compensation. For
+//! white noise Λ ≈ 4√B σ = 128σ and d_rms ≥ √2 σ (m = 1): about 3e−13 on S, 1.5e−13 on σ.
+//! The observed errors are far below the bound (~1e−16 against the exact oracle of
+//! `tests/allan.rs`, ≤ 5e−15 against allantools, whose own cumulative sum rounds). The
+//! bound is large only where d_rms ≪ Λ: a rate random walk read at small m, whose steps are
+//! tiny next to its excursion over a block (the oracle test has one, γ = 2: 2.3e−14).
+//! The previous kernel (a double-double angle, one pass per τ) was accurate to a few ulps
+//! of each d outright, at twice the memory and several times the arithmetic and memory
+//! traffic per term.
 
 use super::angle::{BlockAngle, BLOCK};
 use super::compensated::BlockedSum;
