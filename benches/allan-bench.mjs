@@ -7,6 +7,7 @@
 //
 // Every column is allan(x, { sampleRate: 100, taus: 'octave' }) on white noise: 20 taus at
 // 2^20 samples, 22 at 7.2M. allantools: oadev(x, rate=100, data_type='freq', taus='octave').
+// A second table does the same with taus: 'decade'.
 import { spawnSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
@@ -43,7 +44,8 @@ for (const [n, label] of SIZES) {
   allan(x, { sampleRate: 100 }); // warm-up: compiles the hot paths, grows the wasm memory once
   const [t, a] = best(() => allan(x, { sampleRate: 100, taus: 'octave' }), repeat);
   const [tTerms] = best(() => noiseTerms(a), repeat);
-  rows.push({ n, label, repeat, taus: a.tau.length, wasm: t, wasmTerms: tTerms });
+  const [tDecade, d] = best(() => allan(x, { sampleRate: 100, taus: 'decade' }), repeat);
+  rows.push({ n, label, repeat, taus: a.tau.length, wasm: t, wasmTerms: tTerms, decadeTaus: d.tau.length, wasmDecade: tDecade });
 }
 
 if (!args.has('--no-native')) {
@@ -58,6 +60,7 @@ if (!args.has('--no-native')) {
       const row = rows.find((x) => x.n === j.n);
       if (row) {
         row.native = j.seconds;
+        row.nativeDecade = j.decade_seconds;
         row.nativeTerms = j.terms_seconds;
       }
     }
@@ -80,7 +83,9 @@ for n in map(int, sys.argv[1:]):
     rep = 7 if n <= 2_000_000 else 3
     run = lambda: allantools.oadev(x, rate=100.0, data_type="freq", taus="octave")
     run()
-    print(json.dumps({"n": n, "seconds": best(run, rep), "allantools": allantools.__version__}))
+    dec = lambda: allantools.oadev(x, rate=100.0, data_type="freq", taus="decade")
+    dec()
+    print(json.dumps({"n": n, "seconds": best(run, rep), "decade_seconds": best(dec, rep), "allantools": allantools.__version__}))
 `;
 let atVersion = null;
 if (!args.has('--no-python')) {
@@ -93,7 +98,10 @@ if (!args.has('--no-python')) {
       const j = JSON.parse(line);
       atVersion = j.allantools;
       const row = rows.find((x) => x.n === j.n);
-      if (row) row.allantools = j.seconds;
+      if (row) {
+        row.allantools = j.seconds;
+        row.allantoolsDecade = j.decade_seconds;
+      }
     }
     break;
   }
@@ -127,5 +135,20 @@ if (args.has('--json')) {
   const line = (c) => c.map((x, j) => x.padStart(w[j])).join('  ');
   console.log(line(head));
   for (const t of table) console.log(line(t));
+  console.log('\ndecade τ, same runs:\n');
+  const dHead = ['size', 'taus', 'wasm ms', 'native ms', 'allantools ms', 'allantools/wasm', 'allantools/native'];
+  const dTable = rows.map((r) => [
+    r.label,
+    String(r.decadeTaus),
+    ms(r.wasmDecade),
+    ms(r.nativeDecade),
+    ms(r.allantoolsDecade),
+    ratio(r.allantoolsDecade, r.wasmDecade),
+    ratio(r.allantoolsDecade, r.nativeDecade),
+  ]);
+  const dw = dHead.map((h, j) => Math.max(h.length, ...dTable.map((t) => t[j].length)));
+  const dLine = (c) => c.map((x, j) => x.padStart(dw[j])).join('  ');
+  console.log(dLine(dHead));
+  for (const t of dTable) console.log(dLine(t));
   console.log('\nallantools/x is a speed-up: above 1 means gyrowave is faster (target: 10).');
 }

@@ -1,7 +1,8 @@
-//! Native throughput of the octave overlapping Allan deviation, for the side-by-side figures
-//! of `benches/allan-bench.mjs`: prints one JSON line per size with the best of `repeat`
-//! wall-clock runs of `overlapping_adev(x, 100 Hz, Octave)`, timed as the Node bench times
-//! the package (the noise-term fit on top is timed separately, `terms_seconds`).
+//! Native throughput of the overlapping Allan deviation, for the side-by-side figures of
+//! `benches/allan-bench.mjs`: prints one JSON line per size with the best of `repeat`
+//! wall-clock runs of `overlapping_adev(x, 100 Hz, Octave)` (`seconds`), timed as the Node
+//! bench times the package, the same for `Decade` (`decade_seconds`), and the noise-term fit
+//! on the octave curve (`terms_seconds`).
 //!
 //! `cargo run --release --example allan_throughput -- 1048576 7200000`
 
@@ -41,12 +42,19 @@ fn main() {
             last = Some(std::hint::black_box(a));
         }
         let a = last.expect("at least one run");
+        let mut decade = f64::INFINITY;
+        for _ in 0..repeat {
+            let t0 = Instant::now();
+            let d = overlapping_adev(&x, 100.0, &TauSet::Decade).expect("valid signal");
+            decade = decade.min(t0.elapsed().as_secs_f64());
+            std::hint::black_box(d);
+        }
         let t0 = Instant::now();
         let r = noise_terms(&a, RateUnit::DegPerS).expect("valid curve");
         let terms = t0.elapsed().as_secs_f64();
         std::hint::black_box(r);
         println!(
-            "{{\"n\":{n},\"seconds\":{best},\"repeat\":{repeat},\"taus\":{taus},\"terms_seconds\":{terms}}}"
+            "{{\"n\":{n},\"seconds\":{best},\"decade_seconds\":{decade},\"repeat\":{repeat},\"taus\":{taus},\"terms_seconds\":{terms}}}"
         );
     }
 }

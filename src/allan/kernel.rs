@@ -10,16 +10,28 @@
 
 use super::sweep::RUN;
 
-/// One term, d².
+/// One term, d² (the offset added unless OFFSET is false, when it must be 0: x + 0 = x
+/// but for the sign of a zero, which the square drops).
 #[inline(always)]
-fn square(a: f64, b: f64, c: f64, offset: f64) -> f64 {
-    let d = ((c - 2.0 * b) + a) + offset;
+fn square<const OFFSET: bool>(a: f64, b: f64, c: f64, offset: f64) -> f64 {
+    let d = (c - 2.0 * b) + a;
+    let d = if OFFSET { d + offset } else { d };
     d * d
 }
 
-/// Portable kernel: four lanes.
+/// Portable kernel: four lanes. Most segments have a zero offset (all three points in one
+/// block), and scalar code saves an addition per term on those.
 #[inline(always)]
 pub(crate) fn sum_squares(a: &[f64], b: &[f64], c: &[f64], offset: f64) -> f64 {
+    if offset == 0.0 {
+        sum_squares_lanes::<false>(a, b, c, 0.0)
+    } else {
+        sum_squares_lanes::<true>(a, b, c, offset)
+    }
+}
+
+#[inline(always)]
+fn sum_squares_lanes<const OFFSET: bool>(a: &[f64], b: &[f64], c: &[f64], offset: f64) -> f64 {
     let n = a.len();
     debug_assert!(n <= RUN);
     let (b, c) = (&b[..n], &c[..n]);
@@ -27,13 +39,13 @@ pub(crate) fn sum_squares(a: &[f64], b: &[f64], c: &[f64], offset: f64) -> f64 {
     let (ac, bc, cc) = (a.chunks_exact(4), b.chunks_exact(4), c.chunks_exact(4));
     let (ar, br, cr) = (ac.remainder(), bc.remainder(), cc.remainder());
     for ((x, y), z) in ac.zip(bc).zip(cc) {
-        acc[0] += square(x[0], y[0], z[0], offset);
-        acc[1] += square(x[1], y[1], z[1], offset);
-        acc[2] += square(x[2], y[2], z[2], offset);
-        acc[3] += square(x[3], y[3], z[3], offset);
+        acc[0] += square::<OFFSET>(x[0], y[0], z[0], offset);
+        acc[1] += square::<OFFSET>(x[1], y[1], z[1], offset);
+        acc[2] += square::<OFFSET>(x[2], y[2], z[2], offset);
+        acc[3] += square::<OFFSET>(x[3], y[3], z[3], offset);
     }
     for (l, ((x, y), z)) in ar.iter().zip(br).zip(cr).enumerate() {
-        acc[l] += square(*x, *y, *z, offset);
+        acc[l] += square::<OFFSET>(*x, *y, *z, offset);
     }
     (acc[0] + acc[2]) + (acc[1] + acc[3])
 }
@@ -124,7 +136,7 @@ pub(crate) fn sum_squares_simd128(a: &[f64], b: &[f64], c: &[f64], offset: f64) 
         lanes[2 * q + 1] = f64x2_extract_lane::<1>(*s);
     }
     for (l, i) in (i..n).enumerate() {
-        lanes[l] += square(a[i], b[i], c[i], offset);
+        lanes[l] += square::<true>(a[i], b[i], c[i], offset);
     }
     ((lanes[0] + lanes[4]) + (lanes[2] + lanes[6]))
         + ((lanes[1] + lanes[5]) + (lanes[3] + lanes[7]))
@@ -141,7 +153,12 @@ mod tests {
             .collect();
         for n in [0, 1, 3, 4, 15, 16, 17, 100, RUN] {
             let (a, b, c) = (&v[..n], &v[RUN..RUN + n], &v[2 * RUN..2 * RUN + n]);
-            let want: f64 = (0..n).map(|i| square(a[i], b[i], c[i], 0.3)).sum();
+            let want: f64 = (0..n).map(|i| square::<true>(a[i], b[i], c[i], 0.3)).sum();
+            let zero: f64 = (0..n).map(|i| square::<false>(a[i], b[i], c[i], 0.0)).sum();
+            assert!(
+                (sum_squares(a, b, c, 0.0) - zero).abs() <= 1e-13 * zero,
+                "{n}"
+            );
             let tol = 1e-13 * want;
             assert!((sum_squares(a, b, c, 0.3) - want).abs() <= tol, "{n}");
             #[cfg(target_arch = "x86_64")]
