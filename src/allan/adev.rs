@@ -17,11 +17,11 @@
 //!
 //! # Precision and speed
 //!
-//! The mean is a compensated (Neumaier) sum. The angle is block-local ([`super::angle`]): one
+//! The mean is a compensated (Neumaier) sum. The angle is block-local (`src/allan/angle.rs`): one
 //! f64 per point, the sum since the start of its block of 1024 points, plus one exact
 //! double-double offset per block, so a large bias or a long record never reaches the f64
 //! part. Every τ is then summed in one cache-blocked pass over the record
-//! ([`super::sweep`]), whose doc comments bound the error: each second difference is within
+//! (`src/allan/sweep.rs`), whose doc comments bound the error: each second difference is within
 //! u (15 Λ + 2|d|) of exact (u = 2^−53, Λ the largest block-local partial sum), whatever N.
 //! The whole set costs O(N · number of τ) (so `TauSet::All` is O(N²)).
 
