@@ -6,7 +6,7 @@
 # Prints the .wasm size raw and gzipped. Needs `bash scripts/setup.sh` first.
 # Usage: scripts/build-pkg.sh [--no-opt] [--no-simd]
 #   The package is built with wasm SIMD (-C target-feature=+simd128), which every current
-#   engine has: Node ≥ 16.4, Chrome/Edge 91, Firefox 89, Safari 16.4. It is 25-35 % faster
+#   engine has: Node ≥ 16.4, Chrome/Edge 91, Firefox 89, Safari 16.4. It is 1.5x faster
 #   (measured: README, Performance). --no-simd builds the scalar module instead, for older
 #   engines (pkg-nosimd/ is not produced: the flag replaces pkg/).
 set -euo pipefail
