@@ -12,6 +12,7 @@ pub mod synth;
 pub mod threshold;
 pub mod wavelet;
 
+mod alloc;
 mod scale;
 
 #[cfg(target_arch = "wasm32")]

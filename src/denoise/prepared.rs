@@ -101,11 +101,11 @@ pub(crate) fn prepare(input: Input<'_>, o: &EstimateOptions) -> Result<Prepared>
     let plan = Plan::new(&wavelet, n, o.level, o.transform, o.mode)?;
     let (bands, trend, work) = match &plan {
         Plan::Periodic(dwt) => {
-            let mut work = vec![0.0; dwt.packed_scratch_len()];
+            let mut work = crate::alloc::zeroed(dwt.packed_scratch_len());
             let total = dwt.packed_len();
             let (buf, trend) = match input {
                 Input::Borrowed(x) if k == 0 && o.detrend == detrend::Detrend::None => {
-                    let mut buf = vec![0.0; total];
+                    let mut buf = crate::alloc::zeroed(total);
                     dwt.forward_packed(Some(x), &mut buf, &mut work);
                     (buf, (0.0, 0.0))
                 }
