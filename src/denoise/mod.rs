@@ -453,15 +453,12 @@ fn run_denoise(x: Input<'_>, o: &DenoiseOptions) -> Result<Denoised> {
     if let Some(e) = model.as_mut() {
         unscale(e, p.k)?;
     }
-    for (band, &t) in p.bands.details_mut().into_iter().zip(&thresholds) {
-        o.threshold.apply_band(band, t);
-    }
     let k = p.k;
     let warnings = match &model {
         Some(e) => e.warnings.clone(),
         None => p.plan.warnings().to_vec(),
     };
-    let signal = p.reconstruct()?;
+    let signal = p.reconstruct(o.threshold, &thresholds)?;
     let mut thresholds = thresholds;
     crate::scale::apply(&mut thresholds, k);
     Ok(Denoised {

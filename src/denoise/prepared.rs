@@ -9,6 +9,7 @@ use super::transform::Plan;
 use super::EstimateOptions;
 use crate::dwt::{Coeffs, Dwt};
 use crate::error::Result;
+use crate::threshold::ThresholdFn;
 use crate::wavelet::Wavelet;
 
 /// The signal handed to the pipeline.
@@ -51,24 +52,6 @@ impl Bands {
                 .map(|w| &buf[w[0]..w[1]])
                 .collect(),
             Bands::Split(c) => c.details.iter().map(Vec::as_slice).collect(),
-        }
-    }
-
-    /// The detail bands, mutable, scale m = 1 (coarsest) first.
-    pub(crate) fn details_mut(&mut self) -> Vec<&mut [f64]> {
-        match self {
-            Bands::Packed { buf, offsets, .. } => {
-                let end = offsets[offsets.len() - 1];
-                let (_, mut rest) = buf[..end].split_at_mut(offsets[1]);
-                let mut out = Vec::with_capacity(offsets.len() - 2);
-                for w in offsets.windows(2).skip(1) {
-                    let (band, tail) = rest.split_at_mut(w[1] - w[0]);
-                    out.push(band);
-                    rest = tail;
-                }
-                out
-            }
-            Bands::Split(c) => c.details.iter_mut().map(Vec::as_mut_slice).collect(),
         }
     }
 }
@@ -165,21 +148,45 @@ pub(crate) fn prepare(input: Input<'_>, o: &EstimateOptions) -> Result<Prepared>
 }
 
 impl Prepared {
-    /// The inverse transform, the trend added back and the scale undone: the output signal
-    /// (for packed bands, in the same buffer).
+    /// Thresholds the detail bands (`thresholds[m − 1]` with `f` for scale m), then the inverse
+    /// transform, the trend added back and the scale undone: the output signal (for packed
+    /// bands, in the same buffer).
     ///
     /// # Errors
     /// Only on an internal length mismatch.
-    pub(crate) fn reconstruct(self) -> Result<Vec<f64>> {
+    pub(crate) fn reconstruct(self, f: ThresholdFn, thresholds: &[f64]) -> Result<Vec<f64>> {
         let mut signal = match self.bands {
             Bands::Packed { dwt, mut buf, .. } => {
                 let mut work = self.work;
-                dwt.reconstruct_packed_in_place(&mut buf, &mut work)?;
+                // The thresholds are applied as the inverse reads each band (one pass fewer).
+                let t = |m: usize| thresholds[m - 1];
+                match f {
+                    ThresholdFn::Soft => {
+                        dwt.reconstruct_packed_in_place_mapped(&mut buf, &mut work, |m, w| {
+                            ThresholdFn::Soft.apply(w, t(m))
+                        })
+                    }
+                    ThresholdFn::Hard => {
+                        dwt.reconstruct_packed_in_place_mapped(&mut buf, &mut work, |m, w| {
+                            ThresholdFn::Hard.apply(w, t(m))
+                        })
+                    }
+                    ThresholdFn::Garrote => {
+                        dwt.reconstruct_packed_in_place_mapped(&mut buf, &mut work, |m, w| {
+                            ThresholdFn::Garrote.apply(w, t(m))
+                        })
+                    }
+                }?;
                 drop(work);
                 buf.truncate(self.n);
                 buf
             }
-            Bands::Split(c) => self.plan.reconstruct(&c)?,
+            Bands::Split(mut c) => {
+                for (band, &t) in c.details.iter_mut().zip(thresholds) {
+                    f.apply_band(band, t);
+                }
+                self.plan.reconstruct(&c)?
+            }
         };
         detrend::apply(&mut signal, self.trend, 1.0);
         crate::scale::apply(&mut signal, self.k);

@@ -217,16 +217,32 @@ fn inverse_sizes(half: usize, taps: usize) -> (usize, usize) {
 /// `wrapped_len(2h, taps)` values) with `taps/2 − 1` leading zeros and trailing zeros up to
 /// whole blocks, so that the compute step needs no bounds logic.
 pub(crate) fn fill_inverse(ca: &[f64], cd: &[f64], taps: usize, wrapped: &mut [f64]) {
+    fill_inverse_mapped(ca, cd, taps, wrapped, |w| w);
+}
+
+/// [`fill_inverse`] with `map` applied to each detail coefficient on its way into the scratch
+/// (a threshold, so that thresholding costs no pass of its own).
+#[inline]
+pub(crate) fn fill_inverse_mapped<F: Fn(f64) -> f64>(
+    ca: &[f64],
+    cd: &[f64],
+    taps: usize,
+    wrapped: &mut [f64],
+    map: F,
+) {
     let half = ca.len();
     let (pad_len, _) = inverse_sizes(half, taps);
     debug_assert!(phase_len(half, taps) >= pad_len);
     let (a_pad, rest) = wrapped.split_at_mut(pad_len);
     let d_pad = &mut rest[..pad_len];
     let lead = taps / 2 - 1;
-    for (pad, c) in [(a_pad, ca), (d_pad, cd)] {
+    for pad in [&mut *a_pad, &mut *d_pad] {
         pad[..lead].fill(0.0);
-        pad[lead..lead + half].copy_from_slice(c);
         pad[lead + half..].fill(0.0);
+    }
+    a_pad[lead..lead + half].copy_from_slice(ca);
+    for (p, &c) in d_pad[lead..lead + half].iter_mut().zip(cd) {
+        *p = map(c);
     }
 }
 

@@ -15,7 +15,7 @@
 //! back to the front and cD_j to its final place; cD_j's slot lies beyond every value a later
 //! level writes. The inverse runs the same steps backwards.
 
-use super::kernel::{fill_forward, fill_inverse, forward_from, inverse_from, wrapped_len};
+use super::kernel::{fill_forward, fill_inverse_mapped, forward_from, inverse_from, wrapped_len};
 use super::Dwt;
 use crate::error::{check_signal, Result};
 
@@ -74,6 +74,22 @@ impl Dwt {
     /// # Errors
     /// [`crate::Error::LengthMismatch`] for wrongly sized slices.
     pub fn reconstruct_packed_in_place(&self, buf: &mut [f64], scratch: &mut [f64]) -> Result<()> {
+        self.reconstruct_packed_in_place_mapped(buf, scratch, |_, w| w)
+    }
+
+    /// [`Dwt::reconstruct_packed_in_place`] of the bands with each detail coefficient w of
+    /// scale m replaced by `map(m, w)` (for example a threshold), applied as the coefficient
+    /// is read: no pass of its own, and `buf`'s bands are not modified before they are
+    /// overwritten.
+    ///
+    /// # Errors
+    /// As [`Dwt::reconstruct_packed_in_place`].
+    pub fn reconstruct_packed_in_place_mapped<F: Fn(usize, f64) -> f64>(
+        &self,
+        buf: &mut [f64],
+        scratch: &mut [f64],
+        map: F,
+    ) -> Result<()> {
         self.check_packed(buf, scratch)?;
         let (lo, hi) = (self.wavelet.rec_lo(), self.wavelet.rec_hi());
         let offsets = self.packed_offsets();
@@ -81,7 +97,8 @@ impl Dwt {
             let m = self.level + 1 - j;
             let half = self.lengths[j];
             let start = offsets[m];
-            fill_inverse(&buf[..half], &buf[start..start + half], lo.len(), scratch);
+            let (ca, cd) = (&buf[..half], &buf[start..start + half]);
+            fill_inverse_mapped(ca, cd, lo.len(), scratch, |w| map(m, w));
             // cA_(j−1) (lengths[j − 1] ≤ 2·half ≤ offsets[m] values) overwrites cA_j and the
             // coarser bands, which the fill has copied.
             inverse_from(half, lo, hi, scratch, &mut buf[..self.lengths[j - 1]]);
