@@ -106,7 +106,7 @@ export interface EstimateOptions {
   /** Boundary handling: `'periodization'` (the seed's, default) or `'symmetric'`
    * (PyWavelets' symmetric extension, for logs whose ends differ). */
   mode?: Mode;
-  /** Where the `'sure'` and `'bayes'` rules take σ_m from: `'finest-mad'` (default, one σ
+  /** Where the `'sure'`, `'bayes'` and `'wiener'` rules take σ_m from: `'finest-mad'` (default, one σ
    * from the finest band's MAD), `'level-mad'` (each band's MAD) or `'model'` (the fitted
    * 1/f + white model). */
   noiseLevel?: NoiseLevel;
@@ -190,8 +190,12 @@ export function estimateNoise(signal: Signal, options?: EstimateOptions): NoiseE
 
 /** Threshold rule: `'fractal'` (the seed's t_m = σ̂_m √(2 ln n) from the fitted model),
  * `'universal'` (VisuShrink: σ from the finest scale's MAD / 0.6745), `'level-mad'` (one MAD
- * σ per scale). MAD here is median(|d|), not centred, as PyWavelets users expect. */
-export type Rule = 'fractal' | 'universal' | 'level-mad' | 'sure' | 'bayes';
+ * σ per scale), `'sure'` (SureShrink per level), `'bayes'` (BayesShrink per level), or
+ * `'wiener'`: the two-stage empirical Wiener filter (Ghael, Sayeed & Baraniuk 1997) — a
+ * pilot denoising with `wienerPilot`, then every detail coefficient w of the signal times
+ * θ̂² / (θ̂² + σ_m²), θ̂ the pilot's coefficient (transform `wienerWavelet`) and σ_m from
+ * `noiseLevel`. MAD here is median(|d|), not centred, as PyWavelets users expect. */
+export type Rule = 'fractal' | 'universal' | 'level-mad' | 'sure' | 'bayes' | 'wiener';
 
 /** Threshold function: soft η_t(W) = sgn(W) max(|W| − t, 0), hard (keep |W| ≥ t), or
  * garrote W − t²/W for |W| > t (as `pywt.threshold`). */
@@ -207,10 +211,12 @@ export type Mode = 'periodization' | 'symmetric';
 export type NoiseLevel = 'finest-mad' | 'level-mad' | 'model';
 
 /** Named configurations: `'zhang-deng-2004'` (the seed: db10, J = 5, periodization, classic
- * fit, soft fractal thresholds — the default) and `'robust-swt-sure'` (db10, J = 12, SWT,
+ * fit, soft fractal thresholds — the default), `'robust-swt-sure'` (db10, J = 12, SWT,
  * SURE with σ_m from a robust model fit on the finest 8 scales; needs ≥ 4096 samples; see the
- * README's quality table). Options given explicitly override the preset's. */
-export type Preset = 'zhang-deng-2004' | 'robust-swt-sure';
+ * README's quality table) and `'robust-swt-wiener'` (`rule: 'wiener'` with `robust-swt-sure`
+ * as the pilot and `wienerWavelet: 'sym6'`; same needs, about three times the work). Options
+ * given explicitly override the preset's. */
+export type Preset = 'zhang-deng-2004' | 'robust-swt-sure' | 'robust-swt-wiener';
 
 /** Options of {@link denoise}: those of {@link estimateNoise} (used by `rule: 'fractal'`) and: */
 export interface DenoiseOptions extends EstimateOptions {
@@ -218,6 +224,12 @@ export interface DenoiseOptions extends EstimateOptions {
   threshold?: ThresholdFunction;
   /** Threshold rule. Default `'fractal'`. */
   rule?: Rule;
+  /** `rule: 'wiener'` only: the rule of the pilot estimate (stage 1, with the same
+   * `threshold`, `noiseLevel` and other options); any rule but `'wiener'`. Default `'sure'`. */
+  wienerPilot?: Exclude<Rule, 'wiener'>;
+  /** `rule: 'wiener'` only: the wavelet of stage 2 (the gains), e.g. `'sym8'`. Default: the
+   * same as `wavelet`. */
+  wienerWavelet?: string;
   /** Start from a named configuration. Default: the seed's (`'zhang-deng-2004'`). */
   preset?: Preset;
 }

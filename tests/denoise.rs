@@ -25,6 +25,7 @@ fn opts(wavelet: &str, level: usize, rule: Rule, threshold: ThresholdFn) -> Deno
         },
         threshold,
         rule,
+        wiener: Default::default(),
     }
 }
 

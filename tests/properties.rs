@@ -161,6 +161,7 @@ proptest! {
             estimate: EstimateOptions { wavelet: "db4".into(), level, ..Default::default() },
             threshold: f,
             rule,
+            wiener: Default::default(),
         };
         match denoise(&y, &o) {
             Ok(d) => {

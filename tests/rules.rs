@@ -24,6 +24,7 @@ fn opts(c: &serde_json::Value, rule: Rule, threshold: ThresholdFn) -> DenoiseOpt
         },
         rule,
         threshold,
+        wiener: Default::default(),
     }
 }
 
@@ -154,6 +155,7 @@ fn bayes_with_model_noise_uses_the_fitted_scale_variances() {
             },
             rule: Rule::Bayes,
             threshold: ThresholdFn::Soft,
+            wiener: Default::default(),
         };
         let out = denoise(&x, &o).unwrap();
         let m = out.model.as_ref().unwrap();
@@ -194,6 +196,7 @@ fn every_rule_lowers_the_variance_of_a_pure_noise_log() {
                             },
                             rule,
                             threshold,
+                            wiener: Default::default(),
                         };
                         let y = denoise(&x, &o).unwrap().signal;
                         assert_eq!(y.len(), x.len());
@@ -313,7 +316,10 @@ fn seed_preset_is_the_default_and_names_are_checked() {
         assert_eq!(Preset::from_name(n).unwrap().name(), n);
     }
     let e = Preset::from_name("seed").unwrap_err().to_string();
-    assert!(e.contains("robust-swt-sure, zhang-deng-2004"), "{e}");
+    assert!(
+        e.contains("robust-swt-sure, robust-swt-wiener, zhang-deng-2004"),
+        "{e}"
+    );
     for n in Transform::NAMES {
         assert_eq!(Transform::from_name(n).unwrap().name(), n);
     }
@@ -321,4 +327,111 @@ fn seed_preset_is_the_default_and_names_are_checked() {
         .unwrap_err()
         .to_string()
         .contains("dwt, swt"));
+}
+
+#[test]
+fn wiener_gain_on_a_hand_case() {
+    use gyrowave::threshold::wiener_gain;
+    // θ̂ = 3, σ² = 1: 9 / (9 + 1).
+    assert_eq!(wiener_gain(3.0, 1.0), 0.9);
+    assert_eq!(wiener_gain(-3.0, 1.0), 0.9);
+    // θ̂ = σ: one half; no signal: 0; no noise: 1.
+    assert_eq!(wiener_gain(2.0, 4.0), 0.5);
+    assert_eq!(wiener_gain(0.0, 1.0), 0.0);
+    assert_eq!(wiener_gain(0.0, 0.0), 1.0);
+    assert_eq!(wiener_gain(5.0, 0.0), 1.0);
+}
+
+/// The rule by hand: the pilot from the public `denoise`, the stage-2 SWT (`norm=False`) of
+/// the data and of the pilot, the gains with σ = MAD(finest band of the data) / 0.6745.
+#[test]
+fn wiener_rule_equals_its_definition() {
+    use gyrowave::denoise::WienerOptions;
+    use gyrowave::swt::{Swt, SwtNorm};
+    use gyrowave::threshold::{mad, wiener_gain, MAD_TO_SIGMA};
+    let n = 1000;
+    let x: Vec<f64> = noise(n, 0.737, 0.3, 1.0, 17)
+        .iter()
+        .enumerate()
+        .map(|(i, v)| v + 5.0 * (i as f64 / 80.0).sin() + if i > 600 { 4.0 } else { 0.0 })
+        .collect();
+    let level = 4;
+    let o = DenoiseOptions {
+        estimate: EstimateOptions {
+            wavelet: "db4".into(),
+            level,
+            transform: Transform::Swt,
+            noise_level: NoiseLevel::FinestMad,
+            ..Default::default()
+        },
+        rule: Rule::Wiener,
+        threshold: ThresholdFn::Hard,
+        wiener: WienerOptions {
+            pilot: Rule::Sure,
+            wavelet: Some("sym8".into()),
+        },
+    };
+    let got = denoise(&x, &o).unwrap();
+    let pilot = denoise(
+        &x,
+        &DenoiseOptions {
+            rule: Rule::Sure,
+            ..o.clone()
+        },
+    )
+    .unwrap();
+    assert_eq!(got.thresholds, pilot.thresholds);
+    let plan = Swt::new(&Wavelet::new("sym8").unwrap(), n, level, SwtNorm::Plain).unwrap();
+    let mut cy = plan.decompose(&x).unwrap();
+    let cs = plan.decompose(&pilot.signal).unwrap();
+    let sigma = mad(&cy.details[level - 1]) / MAD_TO_SIGMA;
+    for (d, t) in cy.details.iter_mut().zip(&cs.details) {
+        for (w, th) in d.iter_mut().zip(t) {
+            *w *= wiener_gain(*th, sigma * sigma);
+        }
+    }
+    let want = plan.reconstruct(&cy).unwrap();
+    assert!(max_abs_diff(&got.signal, &want) <= 1e-12 * max_abs(&x));
+    // Not the pilot itself.
+    assert!(max_abs_diff(&got.signal, &pilot.signal) > 1e-6);
+    // A wiener pilot is refused.
+    let mut bad = o.clone();
+    bad.wiener.pilot = Rule::Wiener;
+    assert!(matches!(
+        denoise(&x, &bad),
+        Err(gyrowave::Error::InvalidParameter { name: "pilot", .. })
+    ));
+}
+
+#[test]
+fn robust_swt_wiener_preset_is_the_wiener_rule_over_robust_swt_sure() {
+    use gyrowave::denoise::WienerOptions;
+    let p = Preset::from_name("robust-swt-wiener").unwrap();
+    assert_eq!(p, Preset::RobustSwtWiener);
+    assert_eq!(p.name(), "robust-swt-wiener");
+    let o = p.options();
+    let base = Preset::RobustSwtSure.options();
+    assert_eq!(o.rule, Rule::Wiener);
+    assert_eq!(
+        o.wiener,
+        WienerOptions {
+            pilot: Rule::Sure,
+            wavelet: Some("sym6".into()),
+        }
+    );
+    assert_eq!(o.threshold, ThresholdFn::Soft);
+    assert_eq!(o.estimate, base.estimate);
+    assert_eq!(o.estimate.wavelet, "db10");
+    assert_eq!(o.estimate.level, 12);
+    assert_eq!(o.estimate.scales, Some((5..=12).collect()));
+    assert!(o.estimate.robust);
+    assert_eq!(o.estimate.transform, Transform::Swt);
+    assert_eq!(o.estimate.noise_level, NoiseLevel::Model);
+    // The pilot is robust-swt-sure: the thresholds are its thresholds.
+    let x = noise(8192, 0.737, 0.3, 1.0, 8);
+    let w = denoise(&x, &o).unwrap();
+    let s = denoise(&x, &base).unwrap();
+    assert_eq!(w.thresholds, s.thresholds);
+    assert!(w.model.as_ref().is_some_and(|m| m.robust));
+    assert!(variance(&w.signal) < variance(&x));
 }

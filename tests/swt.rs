@@ -76,6 +76,7 @@ fn swt_universal_rule_equals_visushrink_on_pywavelets_swt() {
             },
             rule: Rule::Universal,
             threshold: ThresholdFn::Soft,
+            wiener: Default::default(),
         };
         let out = denoise(&x, &o).unwrap();
         let tu = c["universal_threshold"].as_f64().unwrap();

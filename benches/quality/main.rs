@@ -10,7 +10,7 @@ mod scenarios;
 mod score;
 
 use gyrowave::denoise::{
-    denoise, DenoiseOptions, EstimateOptions, Mode, NoiseLevel, Preset, Transform,
+    denoise, DenoiseOptions, EstimateOptions, Mode, NoiseLevel, Preset, Transform, WienerOptions,
 };
 use gyrowave::threshold::{Rule, ThresholdFn};
 use scenarios::{cases, Case, DEV_SEEDS, FS, SEEDS};
@@ -20,8 +20,11 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 /// The configuration named in advance as gyrowave's recommendation, chosen on the
-/// `DEV_SEEDS` draws before the reported run (it is `Preset::RobustSwtSure`).
-const RECOMMENDED: &str = "swt/sure/model-robust/soft/J12/fit-finest-8";
+/// `DEV_SEEDS` draws before the reported run (it is `Preset::RobustSwtWiener`; the previous
+/// one, `swt/sure/model-robust/soft/J12/fit-finest-8`, is `Preset::RobustSwtSure`).
+const RECOMMENDED: &str = "swt/wiener/model-robust/soft/J12/fit-finest-8/pilot-sure/w2-sym6";
+/// The previous recommendation, `Preset::RobustSwtSure`.
+const PREVIOUS: &str = "swt/sure/model-robust/soft/J12/fit-finest-8";
 
 /// The levels PyWavelets runs at (the seed's J = 5, 8, and the deepest J of a gyrowave
 /// configuration, so that a deeper level is not counted as a better rule).
@@ -69,8 +72,46 @@ fn config(
             },
             rule,
             threshold,
+            wiener: Default::default(),
         },
     }
+}
+
+/// A `wiener` configuration on the SWT at J = 12: the name is that of [`config`], then
+/// `/fit-finest-8` when the model is fitted to the 8 finest scales, `/pilot-RULE` and
+/// `/w2-WAVELET` (the stage-2 wavelet, db10 when absent).
+fn wiener(
+    noise: NoiseLevel,
+    robust: bool,
+    fit8: bool,
+    pilot: Rule,
+    threshold: ThresholdFn,
+    wavelet: Option<&str>,
+) -> Config {
+    let level = 12;
+    let p = Mode::Periodization;
+    let mut c = config(
+        Transform::Swt,
+        p,
+        Rule::Wiener,
+        Some(noise),
+        robust,
+        threshold,
+        level,
+    );
+    if fit8 {
+        c.name.push_str("/fit-finest-8");
+        c.options.estimate.scales = Some((level - 7..=level).collect());
+    }
+    write!(c.name, "/pilot-{}", pilot.name()).unwrap();
+    if let Some(w) = wavelet {
+        write!(c.name, "/w2-{w}").unwrap();
+    }
+    c.options.wiener = WienerOptions {
+        pilot,
+        wavelet: wavelet.map(str::to_string),
+    };
+    c
 }
 
 fn configs() -> Vec<Config> {
@@ -131,13 +172,56 @@ fn configs() -> Vec<Config> {
         v.push(config(t, s, Rule::Bayes, Some(Model), true, Soft, 5));
         v.push(config(t, s, Rule::Universal, None, false, Soft, 5));
     }
+    // The two-stage empirical Wiener rule (stage 1 the pilot rule with the same noise level
+    // and threshold function; stage 2 the gains, with the same or another wavelet).
+    for (noise, robust, fit8) in [
+        (Model, true, true),
+        (FinestMad, false, false),
+        (LevelMad, false, false),
+    ] {
+        for (pilot, f) in [
+            (Rule::Sure, Soft),
+            (Rule::Sure, Hard),
+            (Rule::Universal, Soft),
+            (Rule::Universal, Hard),
+        ] {
+            for w2 in [None, Some("sym8")] {
+                v.push(wiener(noise, robust, fit8, pilot, f, w2));
+            }
+        }
+    }
+    for w2 in [None, Some("sym8")] {
+        v.push(wiener(Model, true, true, Rule::Bayes, Soft, w2));
+    }
+    // Other stage-2 wavelets, and db10 after a sym8 pilot.
+    for (pilot, w2) in [
+        (Rule::Sure, "sym6"),
+        (Rule::Sure, "sym10"),
+        (Rule::Sure, "db6"),
+        (Rule::Sure, "db8"),
+        (Rule::Sure, "coif3"),
+        (Rule::Sure, "coif5"),
+        (Rule::Universal, "sym10"),
+        (Rule::Universal, "coif3"),
+    ] {
+        v.push(wiener(Model, true, true, pilot, Soft, Some(w2)));
+    }
+    let mut c = wiener(Model, true, true, Rule::Sure, Soft, Some("db10"));
+    c.name = c.name.replace("/w2-db10", "/w1-sym8");
+    c.options.estimate.wavelet = "sym8".into();
+    v.push(c);
     v.retain(|c| c.name != "dwt/fractal/soft/J5"); // the same as zhang-deng-2004
-    let preset = Preset::RobustSwtSure.options();
-    assert!(
-        v.iter()
-            .any(|c| c.name == RECOMMENDED && c.options == preset),
-        "the recommended configuration is the preset"
-    );
+    for (name, preset) in [
+        (RECOMMENDED, Preset::RobustSwtWiener),
+        (PREVIOUS, Preset::RobustSwtSure),
+    ] {
+        let o = preset.options();
+        assert!(
+            v.iter().any(|c| c.name == name && c.options == o),
+            "{name} is the preset {}",
+            preset.name()
+        );
+    }
     v
 }
 
@@ -403,7 +487,12 @@ fn run_score(dev: bool, only: Option<&str>) {
     let dir = root(dev);
     let mut cfgs = configs();
     if let Some(f) = only {
-        cfgs.retain(|c| c.name.contains(f) || c.name == RECOMMENDED || c.name == "zhang-deng-2004");
+        cfgs.retain(|c| {
+            c.name.contains(f)
+                || c.name == RECOMMENDED
+                || c.name == PREVIOUS
+                || c.name == "zhang-deng-2004"
+        });
     }
     assert!(
         cfgs.iter().any(|c| c.name == RECOMMENDED),

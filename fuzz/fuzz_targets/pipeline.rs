@@ -59,6 +59,7 @@ fn run(x: &[f64], sel: u8) {
         estimate: eo,
         threshold,
         rule,
+        wiener: Default::default(),
     };
     if let Some(d) = ok(denoise(x, &o)) {
         assert_eq!(d.signal.len(), x.len());

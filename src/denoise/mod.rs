@@ -17,7 +17,10 @@
 //!   the coarse-scale σ_m (the classic fit is reported beside it, [`Estimate::classic`]);
 //! - [`DenoiseOptions::rule`] and [`DenoiseOptions::threshold`]: the rules `fractal`,
 //!   `universal`, `level-mad`, `sure`, `bayes` and the functions soft, hard, garrote;
-//!   [`EstimateOptions::noise_level`] gives `sure` and `bayes` their σ_m.
+//!   [`EstimateOptions::noise_level`] gives `sure` and `bayes` their σ_m;
+//! - the rule `wiener` replaces step 4 by the two-stage empirical Wiener filter: a pilot
+//!   denoising by another rule, then each detail coefficient times θ̂² / (θ̂² + σ_m²), θ̂ the
+//!   pilot's coefficient ([`WienerOptions`]).
 //!
 //! Units: σ², σ_w², variances and model variances are in (signal unit)²; thresholds are in
 //! the signal unit, on the scale of the decimated transform's coefficients (for the SWT:
@@ -29,12 +32,14 @@ mod prepared;
 mod preset;
 mod rules;
 mod transform;
+mod wiener;
 
 pub use crate::dwt::Mode;
 pub use crate::threshold::NoiseLevel;
 pub use detrend::Detrend;
 pub use preset::Preset;
 pub use transform::Transform;
+pub use wiener::WienerOptions;
 
 use crate::error::{Error, Result};
 use crate::noise::{fit, FitOptions, Method, ScaleStat};
@@ -172,6 +177,8 @@ pub struct DenoiseOptions {
     pub threshold: ThresholdFn,
     /// Threshold rule (default fractal).
     pub rule: Rule,
+    /// The pilot rule and stage-2 wavelet of the `wiener` rule (ignored by the others).
+    pub wiener: WienerOptions,
 }
 
 /// The result of [`denoise`].
@@ -432,6 +439,9 @@ pub fn denoise_owned(x: Vec<f64>, o: &DenoiseOptions) -> Result<Denoised> {
 }
 
 fn run_denoise(x: Input<'_>, o: &DenoiseOptions) -> Result<Denoised> {
+    if o.rule == Rule::Wiener {
+        return wiener::run_wiener(x, o);
+    }
     let mut p = prepare(x, &o.estimate)?;
     let n = p.n;
     let wants_model = o.rule.needs_model()

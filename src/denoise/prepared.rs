@@ -20,7 +20,7 @@ pub(crate) enum Input<'a> {
 }
 
 impl Input<'_> {
-    fn as_slice(&self) -> &[f64] {
+    pub(crate) fn as_slice(&self) -> &[f64] {
         match self {
             Input::Borrowed(x) => x,
             Input::Owned(v) => v,

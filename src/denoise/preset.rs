@@ -1,6 +1,6 @@
 //! Named configurations of [`super::denoise`].
 
-use super::{DenoiseOptions, EstimateOptions, Mode, NoiseLevel, Transform};
+use super::{DenoiseOptions, EstimateOptions, Mode, NoiseLevel, Transform, WienerOptions};
 use crate::error::{unknown_name, Result};
 use crate::threshold::{Rule, ThresholdFn};
 
@@ -12,7 +12,8 @@ pub enum Preset {
     /// the 1/f + white model, soft thresholds t_m = σ_m √(2 ln n).
     #[default]
     ZhangDeng2004,
-    /// The benchmark's recommendation for logs with motion (benches/quality/RESULTS.md):
+    /// The benchmark's previous recommendation for logs with motion, and the pilot of
+    /// [`Preset::RobustSwtWiener`] (benches/quality/RESULTS.md):
     /// db10, J = 12, the stationary transform (translation-invariant), SureShrink per level
     /// with σ_m from the 1/f + white model fitted robustly ((MAD_m / 0.6745)²) to the eight
     /// finest scales m = 5 .. 12 only and extrapolated to the four coarsest, soft thresholds.
@@ -20,11 +21,22 @@ pub enum Preset {
     /// coarse scales, where motion dominates, out of the fit keeps their σ_m from being
     /// inflated by it. Needs at least 2^12 = 4096 samples.
     RobustSwtSure,
+    /// The benchmark's recommendation (benches/quality/RESULTS.md): the two-stage empirical
+    /// Wiener filter ([`Rule::Wiener`]) on top of [`Preset::RobustSwtSure`]. Stage 1 is
+    /// `robust-swt-sure` itself (db10, J = 12, SWT, soft SureShrink per level, σ_m from the
+    /// robust 1/f + white fit to the scales m = 5 .. 12); stage 2 takes the SWT of the log
+    /// and of that pilot with sym6, fits the same robust model to the log's stage-2
+    /// bands, and multiplies each detail coefficient by θ̂² / (θ̂² + σ_m²), θ̂ the pilot's
+    /// coefficient. The stage-2 wavelet is sym6, chosen on the benchmark's dev draws among
+    /// db10, sym6, sym8, sym10, db6, db8, coif3 and coif5. Needs at least 2^12 = 4096
+    /// samples. About three times the work of `robust-swt-sure`.
+    RobustSwtWiener,
 }
 
 impl Preset {
     /// All valid names.
-    pub const NAMES: [&'static str; 2] = ["robust-swt-sure", "zhang-deng-2004"];
+    pub const NAMES: [&'static str; 3] =
+        ["robust-swt-sure", "robust-swt-wiener", "zhang-deng-2004"];
 
     /// Parses a preset name.
     ///
@@ -34,6 +46,7 @@ impl Preset {
         match name {
             "zhang-deng-2004" => Ok(Preset::ZhangDeng2004),
             "robust-swt-sure" => Ok(Preset::RobustSwtSure),
+            "robust-swt-wiener" => Ok(Preset::RobustSwtWiener),
             _ => Err(unknown_name("preset", name, &Self::NAMES)),
         }
     }
@@ -43,6 +56,7 @@ impl Preset {
         match self {
             Preset::ZhangDeng2004 => "zhang-deng-2004",
             Preset::RobustSwtSure => "robust-swt-sure",
+            Preset::RobustSwtWiener => "robust-swt-wiener",
         }
     }
 
@@ -62,6 +76,7 @@ impl Preset {
                 },
                 threshold: ThresholdFn::Soft,
                 rule: Rule::Fractal,
+                wiener: WienerOptions::default(),
             },
             Preset::RobustSwtSure => DenoiseOptions {
                 estimate: EstimateOptions {
@@ -76,6 +91,15 @@ impl Preset {
                 },
                 threshold: ThresholdFn::Soft,
                 rule: Rule::Sure,
+                wiener: WienerOptions::default(),
+            },
+            Preset::RobustSwtWiener => DenoiseOptions {
+                rule: Rule::Wiener,
+                wiener: WienerOptions {
+                    pilot: Rule::Sure,
+                    wavelet: Some("sym6".into()),
+                },
+                ..Preset::RobustSwtSure.options()
             },
         }
     }

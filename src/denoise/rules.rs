@@ -20,24 +20,20 @@ pub(crate) fn thresholds(
 ) -> Vec<f64> {
     let level = details.len();
     let factor = universal_factor(n);
-    let mut mad = |d: &[f64]| mad_in(d, work);
     match rule {
         Rule::Fractal => model
             .map(|e| e.scales.iter().map(|s| s.threshold).collect())
             .unwrap_or_else(|| vec![0.0; level]),
-        Rule::Universal => vec![mad(details[level - 1]) / MAD_TO_SIGMA * factor; level],
+        Rule::Universal => vec![mad_in(details[level - 1], work) / MAD_TO_SIGMA * factor; level],
         Rule::LevelMad => details
             .iter()
-            .map(|d| mad(d) / MAD_TO_SIGMA * factor)
+            .map(|d| mad_in(d, work) / MAD_TO_SIGMA * factor)
             .collect(),
+        // The Wiener rule has no thresholds of its own (see `super::wiener`); reached only when
+        // called directly.
+        Rule::Wiener => vec![0.0; level],
         Rule::Sure | Rule::Bayes => {
-            let sigmas: Vec<f64> = match noise {
-                NoiseLevel::FinestMad => vec![mad(details[level - 1]) / MAD_TO_SIGMA; level],
-                NoiseLevel::LevelMad => details.iter().map(|d| mad(d) / MAD_TO_SIGMA).collect(),
-                NoiseLevel::Model => model
-                    .map(|e| e.scales.iter().map(|s| s.model_variance.sqrt()).collect())
-                    .unwrap_or_else(|| vec![0.0; level]),
-            };
+            let sigmas = noise_sigmas(noise, details, model, work);
             details
                 .iter()
                 .zip(&sigmas)
@@ -48,5 +44,27 @@ pub(crate) fn thresholds(
                 })
                 .collect()
         }
+    }
+}
+
+/// σ_m (signal unit), index m − 1, of the noise in `details` as `noise` says: one MAD of the
+/// finest band, each band's MAD, or the model's σ_m² (0 at every scale without a model);
+/// `work` as for [`thresholds`].
+pub(crate) fn noise_sigmas(
+    noise: NoiseLevel,
+    details: &[&[f64]],
+    model: Option<&Estimate>,
+    work: &mut [f64],
+) -> Vec<f64> {
+    let level = details.len();
+    match noise {
+        NoiseLevel::FinestMad => vec![mad_in(details[level - 1], work) / MAD_TO_SIGMA; level],
+        NoiseLevel::LevelMad => details
+            .iter()
+            .map(|d| mad_in(d, work) / MAD_TO_SIGMA)
+            .collect(),
+        NoiseLevel::Model => model
+            .map(|e| e.scales.iter().map(|s| s.model_variance.sqrt()).collect())
+            .unwrap_or_else(|| vec![0.0; level]),
     }
 }

@@ -16,9 +16,14 @@
 //!   scale;
 //! - `level-mad`: σ_m = MAD(band m) / 0.6745 per scale;
 //! - `sure` (SureShrink, Donoho & Johnstone 1995, per level): [`sure_threshold`];
-//! - `bayes` (BayesShrink, Chang, Yu & Vetterli 2000, per level): [`bayes_threshold`].
+//! - `bayes` (BayesShrink, Chang, Yu & Vetterli 2000, per level): [`bayes_threshold`];
+//! - `wiener` (the two-stage empirical Wiener filter, "WienerChop": Ghael, Sayeed &
+//!   Baraniuk, "Improved wavelet denoising via empirical Wiener filtering", Proc. SPIE 3169,
+//!   1997): not a threshold but a gain per coefficient, [`wiener_gain`]; a pilot estimate ŝ
+//!   from another rule gives the signal coefficients θ̂, and each detail coefficient of the
+//!   data is multiplied by θ̂² / (θ̂² + σ_m²) (see [`crate::denoise::WienerOptions`]).
 //!
-//! `sure` and `bayes` need a noise level σ_m per scale; [`NoiseLevel`] says where it comes
+//! `sure`, `bayes` and `wiener` need a noise level σ_m per scale; [`NoiseLevel`] says where it comes
 //! from (one MAD of the finest band, as in the papers and scikit-image; each band's MAD; or
 //! the fitted 1/f + white model).
 //!
@@ -141,13 +146,25 @@ pub enum Rule {
     Sure,
     /// BayesShrink per level (Chang, Yu & Vetterli 2000), σ_m from a [`NoiseLevel`].
     Bayes,
+    /// The two-stage empirical Wiener filter (Ghael, Sayeed & Baraniuk 1997): a pilot
+    /// estimate from another rule ([`crate::denoise::WienerOptions::pilot`]), then each
+    /// detail coefficient w of the data times [`wiener_gain`]`(θ̂, σ_m²)`, θ̂ the pilot's
+    /// coefficient at the same place and σ_m from a [`NoiseLevel`].
+    Wiener,
 }
 
 impl Rule {
     /// All valid names.
-    pub const NAMES: [&'static str; 5] = ["bayes", "fractal", "level-mad", "sure", "universal"];
+    pub const NAMES: [&'static str; 6] = [
+        "bayes",
+        "fractal",
+        "level-mad",
+        "sure",
+        "universal",
+        "wiener",
+    ];
 
-    /// Parses `"fractal"`, `"universal"`, `"level-mad"`, `"sure"` or `"bayes"`.
+    /// Parses `"fractal"`, `"universal"`, `"level-mad"`, `"sure"`, `"bayes"` or `"wiener"`.
     ///
     /// # Errors
     /// [`crate::Error::UnknownName`] listing the valid names.
@@ -158,6 +175,7 @@ impl Rule {
             "level-mad" => Ok(Rule::LevelMad),
             "sure" => Ok(Rule::Sure),
             "bayes" => Ok(Rule::Bayes),
+            "wiener" => Ok(Rule::Wiener),
             _ => Err(unknown_name("threshold rule", name, &Self::NAMES)),
         }
     }
@@ -170,6 +188,7 @@ impl Rule {
             Rule::LevelMad => "level-mad",
             Rule::Sure => "sure",
             Rule::Bayes => "bayes",
+            Rule::Wiener => "wiener",
         }
     }
 
@@ -179,14 +198,14 @@ impl Rule {
         matches!(self, Rule::Fractal)
     }
 
-    /// Whether the rule takes its σ_m from a [`NoiseLevel`] (`sure`, `bayes`).
+    /// Whether the rule takes its σ_m from a [`NoiseLevel`] (`sure`, `bayes`, `wiener`).
     pub fn uses_noise_level(&self) -> bool {
-        matches!(self, Rule::Sure | Rule::Bayes)
+        matches!(self, Rule::Sure | Rule::Bayes | Rule::Wiener)
     }
 }
 
-/// Where the `sure` and `bayes` rules take the noise level σ_m of scale m from. The other
-/// rules fix their own: `universal` the finest MAD, `level-mad` each band's MAD, `fractal`
+/// Where the `sure`, `bayes` and `wiener` rules take the noise level σ_m of scale m from. The
+/// other rules fix their own: `universal` the finest MAD, `level-mad` each band's MAD, `fractal`
 /// the model.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum NoiseLevel {
@@ -224,6 +243,19 @@ impl NoiseLevel {
             NoiseLevel::LevelMad => "level-mad",
             NoiseLevel::Model => "model",
         }
+    }
+}
+
+/// The empirical Wiener gain θ̂² / (θ̂² + σ²) of a coefficient whose signal part is estimated
+/// as θ̂ (signal unit) in noise of variance σ² ((signal unit)²): in [0, 1], 0 for θ̂ = 0 and
+/// σ² > 0, and 1 when σ² = 0 (no noise to remove).
+#[inline]
+pub fn wiener_gain(theta: f64, sigma2: f64) -> f64 {
+    let s = theta * theta;
+    if sigma2 > 0.0 {
+        s / (s + sigma2)
+    } else {
+        1.0
     }
 }
 

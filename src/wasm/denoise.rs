@@ -6,7 +6,7 @@ use super::transform::{DEFAULT_LEVEL, DEFAULT_WAVELET};
 use crate::allan::RateUnit;
 use crate::denoise::{
     denoise_owned, estimate_owned, DenoiseOptions, Detrend, EstimateOptions, Mode, NoiseLevel,
-    Preset, Transform,
+    Preset, Transform, WienerOptions,
 };
 use crate::noise::{FitOptions, Method};
 use crate::threshold::{Rule, ThresholdFn};
@@ -52,6 +52,9 @@ struct DenoiseOpts {
     noise_level: Option<String>,
     threshold: Option<String>,
     rule: Option<String>,
+    /// `rule: 'wiener'`: the pilot's rule and the stage-2 wavelet (`WienerOptions`).
+    wiener_pilot: Option<String>,
+    wiener_wavelet: Option<String>,
     preset: Option<String>,
     sample_rate: Option<f64>,
     unit: Option<String>,
@@ -127,6 +130,10 @@ impl DenoiseOpts {
             estimate,
             threshold: pick(self.threshold, base.threshold, ThresholdFn::from_name)?,
             rule: pick(self.rule, base.rule, Rule::from_name)?,
+            wiener: WienerOptions {
+                pilot: pick(self.wiener_pilot, base.wiener.pilot, Rule::from_name)?,
+                wavelet: self.wiener_wavelet.or(base.wiener.wavelet),
+            },
         })
     }
 }
@@ -191,10 +198,12 @@ pub fn denoise(signal: JsValue, opts: JsValue) -> WasmResult<Object> {
     let o = options::<DenoiseOpts>(opts, "denoise")?;
     let arw = arw_options(o.sample_rate, o.unit.as_deref(), "denoise")?;
     let o = o.into_rust()?;
+    // The wiener rule holds the transforms of the data and of the pilot at once.
+    let stages = if o.rule == Rule::Wiener { 2 } else { 1 };
     let x = f64_vec_for(
         &signal,
         "signal",
-        heap_per_sample(&o.estimate),
+        stages * heap_per_sample(&o.estimate),
         PACKED_SPARE,
     )?;
     let d = denoise_owned(x, &o).map_err(js_err)?;

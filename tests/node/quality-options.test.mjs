@@ -29,7 +29,7 @@ test('robust-swt-sure runs, lowers the variance, and explicit options override i
 });
 
 test('every rule × function × transform × mode returns a finite signal of the same length', () => {
-  for (const rule of ['fractal', 'universal', 'level-mad', 'sure', 'bayes']) {
+  for (const rule of ['fractal', 'universal', 'level-mad', 'sure', 'bayes', 'wiener']) {
     for (const threshold of ['soft', 'hard', 'garrote']) {
       for (const transform of ['dwt', 'swt']) {
         for (const mode of ['periodization', 'symmetric']) {
@@ -40,6 +40,21 @@ test('every rule × function × transform × mode returns a finite signal of the
       }
     }
   }
+});
+
+test('robust-swt-wiener runs over its robust-swt-sure pilot; the wiener options cross', () => {
+  const w = g.denoise(x, { preset: 'robust-swt-wiener' });
+  const s = g.denoise(x, { preset: 'robust-swt-sure' });
+  assert.equal(w.signal.length, x.length);
+  assert.deepEqual(w.thresholds, s.thresholds);
+  assert.ok(w.model && w.model.robust);
+  assert.ok(variance(w.signal) < variance(x));
+  const same = g.denoise(x, { preset: 'robust-swt-wiener', wienerWavelet: 'db10' });
+  assert.notDeepEqual(Array.from(same.signal), Array.from(w.signal));
+  const u = g.denoise(x, { rule: 'wiener', wienerPilot: 'universal', transform: 'swt' });
+  assert.ok(u.signal.every(Number.isFinite));
+  throwsJsError(() => g.denoise(x, { rule: 'wiener', wienerPilot: 'wiener' }), /pilot/);
+  throwsJsError(() => g.denoise(x, { rule: 'wiener', wienerWavelet: 'db99' }), /db99/);
 });
 
 test('robust estimation reports the classic fit beside it', () => {
@@ -54,7 +69,7 @@ test('robust estimation reports the classic fit beside it', () => {
 });
 
 test('unknown names list the valid ones', () => {
-  throwsJsError(() => g.denoise(x, { preset: 'fast' }), /robust-swt-sure, zhang-deng-2004/);
+  throwsJsError(() => g.denoise(x, { preset: 'fast' }), /robust-swt-sure, robust-swt-wiener, zhang-deng-2004/);
   throwsJsError(() => g.denoise(x, { transform: 'cwt' }), /dwt, swt/);
   throwsJsError(() => g.denoise(x, { mode: 'zero' }), /periodization, symmetric/);
   throwsJsError(() => g.denoise(x, { noiseLevel: 'x' }), /finest-mad, level-mad, model/);

@@ -33,6 +33,9 @@ const q: Promise<void> = coreInit();
 wavedec(x, { levle: 3 });
 // @ts-expect-error unknown rule
 denoise(x, { rule: 'minimax' });
+const w: Denoised = denoise(x, { preset: 'robust-swt-wiener', wienerPilot: 'universal', wienerWavelet: 'sym8' });
+// @ts-expect-error the pilot cannot be the wiener rule itself
+denoise(x, { rule: 'wiener', wienerPilot: 'wiener' });
 // @ts-expect-error a string is not a signal
 estimateNoise('1,2,3');
 // @ts-expect-error seed is required
