@@ -214,7 +214,7 @@ export type NoiseLevel = 'finest-mad' | 'level-mad' | 'model';
  * fit, soft fractal thresholds — the default), `'robust-swt-sure'` (db10, J = 12, SWT,
  * SURE with σ_m from a robust model fit on the finest 8 scales; needs ≥ 4096 samples; see the
  * README's quality table) and `'robust-swt-wiener'` (`rule: 'wiener'` with `robust-swt-sure`
- * as the pilot and `wienerWavelet: 'sym6'`; same needs, about three times the work). Options
+ * as the pilot and `wienerWavelet: 'sym6'`; same needs, about twice the time). Options
  * given explicitly override the preset's. */
 export type Preset = 'zhang-deng-2004' | 'robust-swt-sure' | 'robust-swt-wiener';
 

@@ -29,7 +29,7 @@ pub enum Preset {
     /// bands, and multiplies each detail coefficient by θ̂² / (θ̂² + σ_m²), θ̂ the pilot's
     /// coefficient. The stage-2 wavelet is sym6, chosen on the benchmark's dev draws among
     /// db10, sym6, sym8, sym10, db6, db8, coif3 and coif5. Needs at least 2^12 = 4096
-    /// samples. About three times the work of `robust-swt-sure`.
+    /// samples. About twice the time of `robust-swt-sure`.
     RobustSwtWiener,
 }
 

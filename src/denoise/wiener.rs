@@ -49,6 +49,9 @@ pub(crate) fn run_wiener(x: Input<'_>, o: &DenoiseOptions) -> Result<Denoised> {
             reason: "the pilot of the wiener rule must be another rule (e.g. sure)".into(),
         });
     }
+    if let Some(w) = &o.wiener.wavelet {
+        crate::wavelet::Wavelet::new(w)?; // an unknown name fails before the pilot runs
+    }
     let pilot_options = DenoiseOptions {
         rule: o.wiener.pilot,
         ..o.clone()
