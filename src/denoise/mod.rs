@@ -468,7 +468,7 @@ fn run_denoise(x: Input<'_>, o: &DenoiseOptions) -> Result<Denoised> {
         Some(e) => e.warnings.clone(),
         None => p.plan.warnings().to_vec(),
     };
-    let signal = p.reconstruct(o.threshold, &thresholds)?;
+    let signal = p.reconstruct(Some((o.threshold, &thresholds)))?;
     let mut thresholds = thresholds;
     crate::scale::apply(&mut thresholds, k);
     Ok(Denoised {

@@ -43,6 +43,24 @@ pub(crate) enum Bands {
 }
 
 impl Bands {
+    /// The detail bands, mutable, scale m = 1 (coarsest) first.
+    pub(crate) fn details_mut(&mut self) -> Vec<&mut [f64]> {
+        match self {
+            Bands::Packed { buf, offsets, .. } => {
+                let end = offsets[offsets.len() - 1];
+                let (_, mut rest) = buf[..end].split_at_mut(offsets[1]);
+                let mut out = Vec::with_capacity(offsets.len() - 2);
+                for w in offsets.windows(2).skip(1) {
+                    let (band, tail) = rest.split_at_mut(w[1] - w[0]);
+                    out.push(band);
+                    rest = tail;
+                }
+                out
+            }
+            Bands::Split(c) => c.details.iter_mut().map(Vec::as_mut_slice).collect(),
+        }
+    }
+
     /// The detail bands, scale m = 1 (coarsest) first.
     pub(crate) fn details(&self) -> Vec<&[f64]> {
         match self {
@@ -148,13 +166,17 @@ pub(crate) fn prepare(input: Input<'_>, o: &EstimateOptions) -> Result<Prepared>
 }
 
 impl Prepared {
-    /// Thresholds the detail bands (`thresholds[m − 1]` with `f` for scale m), then the inverse
-    /// transform, the trend added back and the scale undone: the output signal (for packed
-    /// bands, in the same buffer).
+    /// Thresholds the detail bands when asked (`thresholds[m − 1]` with `f` for scale m), then
+    /// the inverse transform, the trend added back and the scale undone: the output signal
+    /// (for packed bands, in the same buffer).
     ///
     /// # Errors
     /// Only on an internal length mismatch.
-    pub(crate) fn reconstruct(self, f: ThresholdFn, thresholds: &[f64]) -> Result<Vec<f64>> {
+    pub(crate) fn reconstruct(self, threshold: Option<(ThresholdFn, &[f64])>) -> Result<Vec<f64>> {
+        let (f, thresholds) = match threshold {
+            Some(t) => t,
+            None => return self.reconstruct_as_is(),
+        };
         let mut signal = match self.bands {
             Bands::Packed { dwt, mut buf, .. } => {
                 let mut work = self.work;
@@ -187,6 +209,23 @@ impl Prepared {
                 }
                 self.plan.reconstruct(&c)?
             }
+        };
+        detrend::apply(&mut signal, self.trend, 1.0);
+        crate::scale::apply(&mut signal, self.k);
+        Ok(signal)
+    }
+
+    /// The inverse of the bands as they are, the trend added back and the scale undone.
+    fn reconstruct_as_is(self) -> Result<Vec<f64>> {
+        let mut signal = match self.bands {
+            Bands::Packed { dwt, mut buf, .. } => {
+                let mut work = self.work;
+                dwt.reconstruct_packed_in_place(&mut buf, &mut work)?;
+                drop(work);
+                buf.truncate(self.n);
+                buf
+            }
+            Bands::Split(c) => self.plan.reconstruct(&c)?,
         };
         detrend::apply(&mut signal, self.trend, 1.0);
         crate::scale::apply(&mut signal, self.k);

@@ -101,7 +101,7 @@ pub(crate) fn run_wiener(x: Input<'_>, o: &DenoiseOptions) -> Result<Denoised> {
             warnings.push(w);
         }
     }
-    let signal = p.reconstruct()?;
+    let signal = p.reconstruct(None)?;
     Ok(Denoised {
         signal,
         model: model.or(pilot.model),
