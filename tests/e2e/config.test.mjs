@@ -108,6 +108,28 @@ test('robust-swt-sure on the fixture: the numbers and the CSV equal denoise(sign
   await context.close();
 });
 
+test('robust-swt-wiener, the recommendation: the CSV equals denoise(signal, { preset: "robust-swt-wiener" })', async () => {
+  const { page, log, context } = await newPage();
+  await load(page, FIXTURE);
+  await page.selectOption('[data-testid=use-case]', 'robust-swt-wiener');
+  assert.match(await page.textContent('[data-testid=use-case-explain]'), /Wiener gains/);
+  assert.deepEqual(await advanced(page), {
+    rule: 'wiener', threshold: 'soft', transform: 'swt', mode: 'periodization', robust: 'true', noiseLevel: 'model', level: '12',
+  });
+  assert.equal(await run(page), 'done');
+  const ref = [1, 2, 3].map((c) => gw.denoise(columns[c], { preset: 'robust-swt-wiener' }));
+  assert.ok(ref[0].model, 'the stage-2 fit is reported');
+  assert.equal(await value(page, 'result-gamma'), String(ref[0].model.gamma));
+  await checkCsv(page, ref.map((r) => r.signal));
+  const rep = await report(page);
+  assert.equal(rep.configuration.preset, 'robust-swt-wiener');
+  assert.deepEqual(rep.configuration.denoiseOptions.scales, [5, 6, 7, 8, 9, 10, 11, 12]);
+  const again = gw.denoise(columns[1], rep.configuration.denoiseOptions).signal;
+  assert.ok(again.every((v, i) => v === ref[0].signal[i]));
+  assert.deepEqual(log.errors, []);
+  await context.close();
+});
+
 test('an Advanced override on a use case: garrote on "fractal noise with steps", a rule without a model', async () => {
   const { page, log, context } = await newPage();
   await load(page, FIXTURE);

@@ -22,28 +22,29 @@ export const USE_CASES = [
     options: { ...SEED },
   },
   {
+    id: 'robust-swt-wiener',
+    label: 'Log with motion, any noise mix → robust-swt-wiener (recommended)',
+    preset: 'robust-swt-wiener',
+    explain: 'robust-swt-sure as a pilot, then empirical Wiener gains θ̂²/(θ̂² + σ_m²) in a second (sym6) stationary transform, σ_m from the robust 1/f + white fit: 12–42 % lower error than the best PyWavelets setting of each benchmark case with motion, white, 1/f or mixed noise. About twice the time of robust-swt-sure. Needs ≥ 4096 samples.',
+    options: { rule: 'wiener', threshold: 'soft', transform: 'swt', mode: 'periodization', robust: true, noiseLevel: 'model', level: 12 },
+  },
+  {
     id: 'robust-swt-sure',
-    label: 'Log with motion, 1/f or mixed noise → robust-swt-sure',
+    label: 'Log with motion, 1/f or mixed noise, faster → robust-swt-sure',
     preset: 'robust-swt-sure',
-    explain: 'Stationary transform, J = 12, SureShrink with σ_m from a robust 1/f + white fit on the 8 finest scales: 7–23 % lower error than the best PyWavelets setting on such logs (RLG, FOG, most MEMS at low rates). Needs ≥ 4096 samples.',
+    explain: 'Stationary transform, J = 12, SureShrink with σ_m from a robust 1/f + white fit on the 8 finest scales: 7–23 % lower error than the best PyWavelets setting on such logs (RLG, FOG, most MEMS at low rates), but up to 48 % worse when white noise dominates. Needs ≥ 4096 samples.',
     options: { rule: 'sure', threshold: 'soft', transform: 'swt', mode: 'periodization', robust: true, noiseLevel: 'model', level: 12 },
   },
   {
-    id: 'motion-white',
-    label: 'Motion with white noise → swt + sure + finest-mad, deep level',
-    explain: 'When angle random walk dominates: SureShrink per level with one σ from the finest band’s MAD, on the stationary transform at J = 12. Here robust-swt-sure loses 4–48 %.',
-    options: { ...SEED, rule: 'sure', transform: 'swt', noiseLevel: 'finest-mad', level: 12 },
-  },
-  {
     id: 'fractal-steps',
-    label: 'Fractal noise with sharp steps → swt + universal, level 12',
-    explain: 'VisuShrink (t = σ√(2 ln n), σ from the finest band’s MAD) on the stationary transform at J = 12: the best measured setting for 1/f noise with steps in the rate.',
+    label: 'No noise model, fast → swt + universal, level 12',
+    explain: 'VisuShrink (t = σ√(2 ln n), σ from the finest band’s MAD) on the stationary transform at J = 12: the best single PyWavelets setting of the benchmark, with no model fitted; robust-swt-wiener does 12–42 % better on logs with motion.',
     options: { ...SEED, rule: 'universal', transform: 'swt', level: 12 },
   },
   {
     id: 'short-log',
     label: 'Short log (< 4096 samples) → swt + universal, largest level',
-    explain: 'Stationary transform and VisuShrink at the largest level the length allows (floor(log₂ n)); robust-swt-sure needs 2¹² samples.',
+    explain: 'Stationary transform and VisuShrink at the largest level the length allows (floor(log₂ n)); the robust-swt presets need 2¹² samples.',
     options: { ...SEED, rule: 'universal', transform: 'swt', level: 'max' },
   },
   {
@@ -76,16 +77,17 @@ export function useCaseOptions(u, rows) {
 }
 
 /**
- * The fit scales sent with the robust-swt-sure preset: its own are m = 5 .. 12, the eight
+ * The fit scales sent with the robust-swt presets: their own are m = 5 .. 12, the eight
  * finest of J = 12. At another level the eight finest scales of that level are sent (all of
  * them below J = 8), so that overriding the level keeps the preset's meaning instead of
  * failing on scales the level does not have. `null`: the options' default (every scale).
  */
 export function fitScales(preset, level) {
-  if (preset !== 'robust-swt-sure') return null;
+  if (preset !== 'robust-swt-sure' && preset !== 'robust-swt-wiener') return null;
   const first = Math.max(1, level - 7);
   return Array.from({ length: level - first + 1 }, (_, i) => first + i);
 }
 
 /** Whether `denoise` returns a fitted model for these options (else `model: null`). */
-export const ruleHasModel = (o) => o.rule === 'fractal' || ((o.rule === 'sure' || o.rule === 'bayes') && o.noiseLevel === 'model');
+export const ruleHasModel = (o) =>
+  o.rule === 'fractal' || ((o.rule === 'sure' || o.rule === 'bayes' || o.rule === 'wiener') && o.noiseLevel === 'model');

@@ -202,7 +202,7 @@ function showUseCase() {
     `Changed from the use case: ${changed.map(([k, v]) => `${OPTION_NAMES[k] || k} ${v}`).join(', ')}. `,
     el('button', { type: 'button', class: 'link small', text: 'Use the use case’s values', onclick: applyUseCase }),
   ] : []));
-  $('noiseLevel').disabled = !(readOption('rule') === 'sure' || readOption('rule') === 'bayes');
+  $('noiseLevel').disabled = !(['sure', 'bayes', 'wiener'].includes(readOption('rule')));
 }
 
 const OPTION_NAMES = { wavelet: 'wavelet', rule: 'rule', threshold: 'threshold', transform: 'transform', mode: 'mode', robust: 'robust fit', noiseLevel: 'noise level', level: 'J =' };
@@ -454,7 +454,7 @@ async function showResults() {
   const noFit = r.axes.some((a) => !a.fitted);
   $('model-note').hidden = !noFit;
   $('model-note').textContent = noFit
-    ? `The rule '${o.rule}'${o.rule === 'sure' || o.rule === 'bayes' ? ` with noise level '${o.noiseLevel}'` : ''} fits no noise model: the parameters below are a separate fit of the 1/f + white model (estimateNoise, same wavelet, level and transform), for reference; the thresholds did not use it.`
+    ? `The rule '${o.rule}'${['sure', 'bayes', 'wiener'].includes(o.rule) ? ` with noise level '${o.noiseLevel}'` : ''} fits no noise model: the parameters below are a separate fit of the 1/f + white model (estimateNoise, same wavelet, level and transform), for reference; the thresholds did not use it.`
     : '';
   // Parameter table: one column per axis; the first axis carries the test hooks.
   const head = el('tr', {}, el('th', { scope: 'col', text: 'parameter' }), ...r.axes.map((a) => el('th', { scope: 'col', text: a.name })));
@@ -536,7 +536,7 @@ async function drawAxis() {
   const rule = r.options.rule;
   $('wvar-caption').replaceChildren(el('b', { text: 'Wavelet variance per scale' }), a.fitted
     ? ` (${r.options.robust ? 'robust, (MAD/0.6745)²' : 'mean squares'}) and the fitted model σ_m² = σ²β^−m + σ_w²`
-    : ` (mean squares): no model fitted by this rule (${rule}${rule === 'sure' || rule === 'bayes' ? `, noise level ${r.options.noiseLevel}` : ''})`);
+    : ` (mean squares): no model fitted by this rule (${rule}${['sure', 'bayes', 'wiener'].includes(rule) ? `, noise level ${r.options.noiseLevel}` : ''})`);
   if (a.model) {
     app.wvar = waveletVariancePlot($('plot-wvar'), {
       model: a.model, level: r.options.level, sampleRate: r.sampleRate, unit: u, fitted: a.fitted, robust: !!r.options.robust,
@@ -573,7 +573,7 @@ function scaleTable(a) {
 function configText(o) {
   const bits = [o.wavelet, `J = ${o.level}`, o.threshold, o.rule, o.transform, o.mode];
   if (o.robust) bits.push('robust');
-  if (o.rule === 'sure' || o.rule === 'bayes') bits.push(`noise level ${o.noiseLevel}`);
+  if (['sure', 'bayes', 'wiener'].includes(o.rule)) bits.push(`noise level ${o.noiseLevel}`);
   if (o.detrend !== 'none') bits.push(`detrend ${o.detrend}`);
   return bits.join(', ');
 }
