@@ -13,6 +13,7 @@ pub mod threshold;
 pub mod wavelet;
 
 mod alloc;
+mod lanes;
 mod scale;
 
 #[cfg(target_arch = "wasm32")]

@@ -44,16 +44,7 @@ pub(crate) fn checked_exponent(x: &[f64]) -> crate::Result<i32> {
         max[i] = if a > max[i] { a } else { max[i] };
         zero[i] += v * 0.0;
     };
-    let chunks = x.chunks_exact(LANES);
-    let tail = chunks.remainder();
-    for c in chunks {
-        for (i, &v) in c.iter().enumerate() {
-            lane(i, v);
-        }
-    }
-    for (i, &v) in tail.iter().enumerate() {
-        lane(i, v);
-    }
+    crate::lanes::for_each_lane::<LANES>(x, &mut lane);
     let bad =
         zero.iter().any(|z| z.is_nan()) || max.iter().any(|&m| m > crate::error::MAX_MAGNITUDE);
     if bad || x.is_empty() {

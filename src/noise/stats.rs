@@ -57,16 +57,7 @@ fn sum_of_squares(x: &[f64]) -> f64 {
         let nz = if a == 0.0 { BIG } else { a };
         lo[i] = if nz < lo[i] { nz } else { lo[i] };
     };
-    let chunks = x.chunks_exact(LANES);
-    let tail = chunks.remainder();
-    for c in chunks {
-        for (i, &v) in c.iter().enumerate() {
-            lane(i, v);
-        }
-    }
-    for (i, &v) in tail.iter().enumerate() {
-        lane(i, v);
-    }
+    crate::lanes::for_each_lane::<LANES>(x, &mut lane);
     let sum: f64 = acc[..LANES / 2]
         .iter()
         .zip(&acc[LANES / 2..])
