@@ -8,9 +8,10 @@ import { samplingReport } from './format.js';
 
 const CHUNK = 1 << 20;
 const PROGRESS_BYTES = 8 << 20;
-// The most samples one call processes (MAX_SAMPLES of src/wasm/convert.rs): a longer log is
-// refused as soon as its reader passes this many rows, before the rest is read. The variable
-// lets the tests try the refusal on a small file.
+// The most rows the CLI reads: the reader holds every column of the log in WebAssembly memory
+// (8 bytes per cell), so this is kept below the 2^28 samples one call takes (MAX_SAMPLES of
+// src/wasm/convert.rs). A longer log is refused as soon as its reader passes this many rows,
+// before the rest is read. The variable lets the tests try the refusal on a small file.
 const MAX_ROWS = Number(process.env.GYROWAVE_MAX_ROWS) > 0 ? Number(process.env.GYROWAVE_MAX_ROWS) : 2 ** 25;
 
 /** A wasm error as a DataError for `file`, with the line number the Rust reader gives. */
