@@ -50,11 +50,7 @@ pub(crate) fn checked_exponent(x: &[f64]) -> crate::Result<i32> {
     if bad || x.is_empty() {
         crate::error::check_signal(x)?;
     }
-    let m = max.iter().copied().fold(0.0f64, f64::max);
-    if m == 0.0 || (RANGE_MIN..=RANGE_MAX).contains(&m) {
-        return Ok(0);
-    }
-    Ok(binary_exponent(m))
+    Ok(exponent_of_max(max.iter().copied().fold(0.0f64, f64::max)))
 }
 
 /// floor(log2 m) for a finite m > 0, subnormals included.

@@ -173,59 +173,43 @@ impl Prepared {
     /// # Errors
     /// Only on an internal length mismatch.
     pub(crate) fn reconstruct(self, threshold: Option<(ThresholdFn, &[f64])>) -> Result<Vec<f64>> {
-        let (f, thresholds) = match threshold {
-            Some(t) => t,
-            None => return self.reconstruct_as_is(),
-        };
         let mut signal = match self.bands {
             Bands::Packed { dwt, mut buf, .. } => {
                 let mut work = self.work;
-                // The thresholds are applied as the inverse reads each band (one pass fewer).
-                let t = |m: usize| thresholds[m - 1];
-                match f {
-                    ThresholdFn::Soft => {
-                        dwt.reconstruct_packed_in_place_mapped(&mut buf, &mut work, |m, w| {
-                            ThresholdFn::Soft.apply(w, t(m))
-                        })
-                    }
-                    ThresholdFn::Hard => {
-                        dwt.reconstruct_packed_in_place_mapped(&mut buf, &mut work, |m, w| {
-                            ThresholdFn::Hard.apply(w, t(m))
-                        })
-                    }
-                    ThresholdFn::Garrote => {
-                        dwt.reconstruct_packed_in_place_mapped(&mut buf, &mut work, |m, w| {
-                            ThresholdFn::Garrote.apply(w, t(m))
-                        })
-                    }
+                // The thresholds are applied as the inverse reads each band (one pass fewer),
+                // with one monomorphised loop per threshold function.
+                match threshold {
+                    None => dwt.reconstruct_packed_in_place(&mut buf, &mut work),
+                    Some((f, t)) => match f {
+                        ThresholdFn::Soft => {
+                            dwt.reconstruct_packed_in_place_mapped(&mut buf, &mut work, |m, w| {
+                                ThresholdFn::Soft.apply(w, t[m - 1])
+                            })
+                        }
+                        ThresholdFn::Hard => {
+                            dwt.reconstruct_packed_in_place_mapped(&mut buf, &mut work, |m, w| {
+                                ThresholdFn::Hard.apply(w, t[m - 1])
+                            })
+                        }
+                        ThresholdFn::Garrote => {
+                            dwt.reconstruct_packed_in_place_mapped(&mut buf, &mut work, |m, w| {
+                                ThresholdFn::Garrote.apply(w, t[m - 1])
+                            })
+                        }
+                    },
                 }?;
                 drop(work);
                 buf.truncate(self.n);
                 buf
             }
             Bands::Split(mut c) => {
-                for (band, &t) in c.details.iter_mut().zip(thresholds) {
-                    f.apply_band(band, t);
+                if let Some((f, thresholds)) = threshold {
+                    for (band, &t) in c.details.iter_mut().zip(thresholds) {
+                        f.apply_band(band, t);
+                    }
                 }
                 self.plan.reconstruct(&c)?
             }
-        };
-        detrend::apply(&mut signal, self.trend, 1.0);
-        crate::scale::apply(&mut signal, self.k);
-        Ok(signal)
-    }
-
-    /// The inverse of the bands as they are, the trend added back and the scale undone.
-    fn reconstruct_as_is(self) -> Result<Vec<f64>> {
-        let mut signal = match self.bands {
-            Bands::Packed { dwt, mut buf, .. } => {
-                let mut work = self.work;
-                dwt.reconstruct_packed_in_place(&mut buf, &mut work)?;
-                drop(work);
-                buf.truncate(self.n);
-                buf
-            }
-            Bands::Split(c) => self.plan.reconstruct(&c)?,
         };
         detrend::apply(&mut signal, self.trend, 1.0);
         crate::scale::apply(&mut signal, self.k);

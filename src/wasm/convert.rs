@@ -127,13 +127,13 @@ pub(crate) fn f64_vec_for(
                 | "Uint16Array" | "Int32Array" | "Uint32Array",
             ) => {
                 // A view of a detached buffer has length 0, and `new Float64Array` would throw.
-                if Reflect::get(v, &JsValue::from_str("length")).ok() == Some(JsValue::from(0)) {
-                    return Ok(Vec::new());
-                }
                 let n = Reflect::get(v, &JsValue::from_str("length"))
                     .ok()
                     .and_then(|l| l.as_f64())
                     .unwrap_or(0.0) as usize;
+                if n == 0 {
+                    return Ok(Vec::new());
+                }
                 let mut out = budget(n)?;
                 let a = Float64Array::new(v);
                 out.resize(a.length() as usize, 0.0);
