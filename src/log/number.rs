@@ -96,41 +96,13 @@ pub(crate) fn fast_decimal(s: &[u8], sep: u8) -> Option<f64> {
 pub(crate) fn scan_decimal(s: &[u8], at: usize, sep: u8) -> Option<(f64, usize)> {
     let n = s.len();
     let mut i = at;
-    let neg = match s.get(i) {
-        Some(b'-') => {
-            i += 1;
-            true
-        }
-        Some(b'+') => {
-            i += 1;
-            false
-        }
-        _ => false,
-    };
+    let neg = sign(s, &mut i);
     let mut w: u64 = 0;
-    let start = i;
-    while i < n {
-        let d = s[i].wrapping_sub(b'0');
-        if d > 9 {
-            break;
-        }
-        w = w.wrapping_mul(10).wrapping_add(u64::from(d));
-        i += 1;
-    }
-    let mut digits = i - start;
+    let mut digits = mantissa_digits(s, &mut i, &mut w);
     let mut frac = 0usize;
     if i < n && s[i] == sep {
         i += 1;
-        let fstart = i;
-        while i < n {
-            let d = s[i].wrapping_sub(b'0');
-            if d > 9 {
-                break;
-            }
-            w = w.wrapping_mul(10).wrapping_add(u64::from(d));
-            i += 1;
-        }
-        frac = i - fstart;
+        frac = mantissa_digits(s, &mut i, &mut w);
         digits += frac;
     }
     // Up to 19 digits fit in u64 (< 10^19 < 2^64): no wrap-around happened then.
@@ -140,17 +112,7 @@ pub(crate) fn scan_decimal(s: &[u8], at: usize, sep: u8) -> Option<(f64, usize)>
     let mut e = -(frac as i64);
     if i < n && (s[i] == b'e' || s[i] == b'E') {
         i += 1;
-        let eneg = match s.get(i) {
-            Some(b'-') => {
-                i += 1;
-                true
-            }
-            Some(b'+') => {
-                i += 1;
-                false
-            }
-            _ => false,
-        };
+        let eneg = sign(s, &mut i);
         let estart = i;
         let mut x: i64 = 0;
         while i < n && s[i].is_ascii_digit() {
@@ -172,6 +134,38 @@ pub(crate) fn scan_decimal(s: &[u8], at: usize, sep: u8) -> Option<(f64, usize)>
         v / *POW10.get((-e) as usize)?
     };
     Some((if neg { -v } else { v }, i))
+}
+
+/// An optional `-` or `+` at `s[*i]`, stepped over: whether it was `-`.
+#[inline(always)]
+fn sign(s: &[u8], i: &mut usize) -> bool {
+    match s.get(*i) {
+        Some(b'-') => {
+            *i += 1;
+            true
+        }
+        Some(b'+') => {
+            *i += 1;
+            false
+        }
+        _ => false,
+    }
+}
+
+/// The decimal digits from `s[*i]` on, stepped over and appended to `w` (wrapping: the caller
+/// rejects more than 19 digits); how many there were.
+#[inline(always)]
+fn mantissa_digits(s: &[u8], i: &mut usize, w: &mut u64) -> usize {
+    let start = *i;
+    while *i < s.len() {
+        let d = s[*i].wrapping_sub(b'0');
+        if d > 9 {
+            break;
+        }
+        *w = w.wrapping_mul(10).wrapping_add(u64::from(d));
+        *i += 1;
+    }
+    *i - start
 }
 
 #[inline]
