@@ -1,8 +1,8 @@
 //! Steps 1–2 and 5 of the pipeline: check and scale the signal, remove the trend, transform;
 //! and back. The seed's transform (the periodized DWT) runs on one packed buffer in place
 //! ([`crate::dwt::Dwt::decompose_packed`]): beyond the input and the output, the pipeline
-//! then needs one scratch buffer of about n values, and when the caller hands over the input
-//! ([`Input::Owned`]) the output is written into the input's own buffer.
+//! then needs one buffer of about n values for the bands, and when the caller hands over the
+//! input ([`Input::Owned`]) its buffer is the transform's chain and then holds the output.
 
 use super::detrend;
 use super::transform::Plan;
@@ -82,7 +82,8 @@ pub(crate) struct Prepared {
     pub(crate) bands: Bands,
     /// N(m), index m − 1.
     pub(crate) counts: Vec<usize>,
-    /// Scratch of at least n values (MADs, the inverse transform).
+    /// Scratch of at least n values (MADs); for packed bands the chain, which the inverse
+    /// overwrites with the output.
     pub(crate) work: Vec<f64>,
     /// The data were divided by 2^k ([`crate::scale`]); 0 for ordinary magnitudes.
     pub(crate) k: i32,
@@ -102,34 +103,39 @@ pub(crate) fn prepare(input: Input<'_>, o: &EstimateOptions) -> Result<Prepared>
     let plan = Plan::new(&wavelet, n, o.level, o.transform, o.mode)?;
     let (bands, trend, work) = match &plan {
         Plan::Periodic(dwt) => {
-            let mut work = crate::alloc::zeroed(dwt.packed_scratch_len());
-            let total = dwt.packed_len();
-            let (buf, trend) = match input {
+            let mut bands = crate::alloc::zeroed(dwt.packed_len());
+            // The chain (n values) holds the signal when it is owned, scaled or detrended, and
+            // each level's approximation; afterwards it is the rules' scratch, and the inverse
+            // writes the output into it.
+            let (chain, trend) = match input {
                 Input::Borrowed(x) if k == 0 && o.detrend == detrend::Detrend::None => {
-                    let mut buf = crate::alloc::zeroed(total);
-                    dwt.forward_packed(Some(x), &mut buf, &mut work);
-                    (buf, (0.0, 0.0))
+                    let mut chain = crate::alloc::zeroed(n);
+                    dwt.forward_packed(Some(x), &mut chain, &mut bands);
+                    (chain, (0.0, 0.0))
                 }
                 input => {
-                    let mut buf = match input {
+                    let mut chain = match input {
                         Input::Owned(v) => v,
-                        Input::Borrowed(x) => {
-                            let mut v = Vec::with_capacity(total);
-                            v.extend_from_slice(x);
-                            v
-                        }
+                        Input::Borrowed(x) => x.to_vec(),
                     };
-                    crate::scale::apply(&mut buf, -k);
-                    let trend = o.detrend.fit(&buf);
-                    detrend::apply(&mut buf, trend, -1.0);
-                    buf.resize(total, 0.0);
-                    dwt.forward_packed(None, &mut buf, &mut work);
-                    (buf, trend)
+                    crate::scale::apply(&mut chain, -k);
+                    let trend = o.detrend.fit(&chain);
+                    detrend::apply(&mut chain, trend, -1.0);
+                    dwt.forward_packed(None, &mut chain, &mut bands);
+                    (chain, trend)
                 }
             };
             let offsets = dwt.packed_offsets();
             let dwt = dwt.clone();
-            (Bands::Packed { dwt, buf, offsets }, trend, work)
+            (
+                Bands::Packed {
+                    dwt,
+                    buf: bands,
+                    offsets,
+                },
+                trend,
+                chain,
+            )
         }
         _ => {
             let owned;
@@ -174,33 +180,27 @@ impl Prepared {
     /// Only on an internal length mismatch.
     pub(crate) fn reconstruct(self, threshold: Option<(ThresholdFn, &[f64])>) -> Result<Vec<f64>> {
         let mut signal = match self.bands {
-            Bands::Packed { dwt, mut buf, .. } => {
-                let mut work = self.work;
-                // The thresholds are applied as the inverse reads each band (one pass fewer),
-                // with one monomorphised loop per threshold function.
+            Bands::Packed { dwt, buf, .. } => {
+                let mut out = self.work;
+                // The thresholds are applied as the inverse reads each band (no pass of their
+                // own), with one monomorphised loop per threshold function.
                 match threshold {
-                    None => dwt.reconstruct_packed_in_place(&mut buf, &mut work),
+                    None => dwt.inverse_packed(&buf, &mut out, |_, w| w),
                     Some((f, t)) => match f {
-                        ThresholdFn::Soft => {
-                            dwt.reconstruct_packed_in_place_mapped(&mut buf, &mut work, |m, w| {
-                                ThresholdFn::Soft.apply(w, t[m - 1])
-                            })
-                        }
-                        ThresholdFn::Hard => {
-                            dwt.reconstruct_packed_in_place_mapped(&mut buf, &mut work, |m, w| {
-                                ThresholdFn::Hard.apply(w, t[m - 1])
-                            })
-                        }
-                        ThresholdFn::Garrote => {
-                            dwt.reconstruct_packed_in_place_mapped(&mut buf, &mut work, |m, w| {
-                                ThresholdFn::Garrote.apply(w, t[m - 1])
-                            })
-                        }
+                        ThresholdFn::Soft => dwt.inverse_packed(&buf, &mut out, |m, w| {
+                            ThresholdFn::Soft.apply(w, t[m - 1])
+                        }),
+                        ThresholdFn::Hard => dwt.inverse_packed(&buf, &mut out, |m, w| {
+                            ThresholdFn::Hard.apply(w, t[m - 1])
+                        }),
+                        ThresholdFn::Garrote => dwt.inverse_packed(&buf, &mut out, |m, w| {
+                            ThresholdFn::Garrote.apply(w, t[m - 1])
+                        }),
                     },
-                }?;
-                drop(work);
-                buf.truncate(self.n);
-                buf
+                }
+                drop(buf);
+                out.truncate(self.n);
+                out
             }
             Bands::Split(mut c) => {
                 if let Some((f, thresholds)) = threshold {

@@ -23,15 +23,28 @@
 //!
 //! is, for each tap pair l, a multiply-add over consecutive k: the inner loops run over
 //! blocks of consecutive outputs held in registers and vectorise. The inverse is the same
-//! in gather form over the output phases. On x86-64 a copy compiled for AVX2 + FMA is chosen
+//! in gather form over the output phases (see [`inverse_level`]). On x86-64 a copy compiled for AVX2 + FMA is chosen
 //! at run time when the processor has them; elsewhere (and in WebAssembly, where `simd128`
 //! gives f64x2) the portable copy runs.
 //!
-//! # Two steps per level, for in-place transforms
-//! Each level is split into a *fill* (the level's input is copied into the scratch buffer)
-//! and a *compute* (the scratch buffer → the outputs). Once the fill is done the input is no
-//! longer read, so the outputs may overwrite it: that is how [`super::Dwt`]'s packed
-//! transforms run in place with one level's worth of scratch.
+//! # Streaming, in place, one chunk at a time
+//! A level runs over chunks of [`CHUNK`] outputs. Each chunk first copies the input window it
+//! needs into two small polyphase arrays on the stack (they stay in the L1 cache), then
+//! computes its outputs from them. No level-sized scratch is written or read back, and once
+//! a chunk's window is copied its outputs may overwrite the level's input:
+//! - [`forward_level`] compacts: cA_j overwrites the front of cA_(j−1) in the same buffer
+//!   (chunk k0 writes positions [k0, k0 + C) and every later chunk reads from 2·k0 − F/2 + 1
+//!   on), cD_j goes to its own slice. The few samples the last chunk reads wrapped around from
+//!   the start are saved before the level begins.
+//! - [`inverse_level`] expands: cA_(j−1) overwrites cA_j, the chunks running from the top down
+//!   (chunk u0 writes from 2·u0 − F/2 + 1 on, the chunks below read below u0). The top values
+//!   the bottom chunk reads wrapped around are saved first.
+//!
+//! # Zero detail coefficients cost nothing in the inverse
+//! After thresholding most detail coefficients of a noise-dominated log are exactly 0. The
+//! inverse checks each block's window of (thresholded) detail coefficients and, when all are
+//! zero, runs the approximation taps only: half the multiply-adds. The result is the same,
+//! since the skipped terms are exact zeros.
 
 /// Outputs per register block: two accumulator blocks (a and d, or e and o). 16 values are
 /// 4 + 4 AVX2 registers natively. In WebAssembly (f64x2) longer blocks measured faster in
@@ -41,22 +54,21 @@
 const BLOCK: usize = 16;
 #[cfg(target_arch = "wasm32")]
 const BLOCK: usize = 32;
+#[cfg(target_arch = "wasm32")]
+const IBLOCK: usize = 16;
+#[cfg(not(target_arch = "wasm32"))]
+const IBLOCK: usize = BLOCK;
+
+/// Outputs per chunk, a multiple of [`BLOCK`]: each chunk's two polyphase windows take
+/// 2 × (CHUNK + 32) values, 8.7 KiB of stack.
+const CHUNK: usize = 512;
 
 /// The largest filter the kernels take (db20 and sym20 have 40 taps).
 pub(crate) const MAX_TAPS: usize = 64;
 
-/// Length of the wrapped buffer a level of input length `len` needs with `taps` filter taps
-/// (the two polyphase halves, each padded to whole blocks).
-pub(crate) fn wrapped_len(len: usize, taps: usize) -> usize {
-    2 * phase_len(len.div_ceil(2), taps)
-}
-
-/// Length of one polyphase half for `half` outputs: room for whole blocks of the forward
-/// windows (`half + taps/2 − 1` values) and of the inverse's padded coefficients
-/// (`half + 2 (taps/2 − 1)` values).
-fn phase_len(half: usize, taps: usize) -> usize {
-    (half + taps / 2).div_ceil(BLOCK) * BLOCK + taps / 2
-}
+/// Length of a chunk's polyphase window: CHUNK outputs rounded to whole blocks, plus the
+/// filter's tap pairs minus one.
+const WINDOW: usize = CHUNK + MAX_TAPS / 2;
 
 /// Wrapped index `(u + s) mod ne` with `s = 1 − taps/2`, without a division in the common
 /// case (the loops run more than once only when the filter is longer than the signal).
@@ -82,7 +94,7 @@ fn madd<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
     }
 }
 
-/// Whether the AVX2 + FMA copies of the compute steps run on this processor.
+/// Whether the AVX2 + FMA copies of the levels run on this processor.
 #[inline]
 fn has_fma() -> bool {
     #[cfg(target_arch = "x86_64")]
@@ -95,262 +107,299 @@ fn has_fma() -> bool {
     }
 }
 
-/// The forward fill: the polyphase halves `E[u] = P[2u]`, `O[u] = P[2u + 1]` of `x` (length
-/// L ≥ 1) into `wrapped` (at least `wrapped_len(L, taps)` values), zero-padded to whole blocks.
-pub(crate) fn fill_forward(x: &[f64], taps: usize, wrapped: &mut [f64]) {
-    let len = x.len();
+/// One forward level. The input (length `len` ≥ 1) is `x` when given, else `chain[..len]`;
+/// cA (ceil(len/2) values) is written to `chain[..ceil(len/2)]` (over the input when it is
+/// there) and cD to `cd` (ceil(len/2) values). `rec_lo`, `rec_hi`: the reconstruction
+/// filters (even length ≤ [`MAX_TAPS`]).
+pub(crate) fn forward_level(
+    x: Option<&[f64]>,
+    chain: &mut [f64],
+    len: usize,
+    rec_lo: &[f64],
+    rec_hi: &[f64],
+    cd: &mut [f64],
+) {
+    #[cfg(target_arch = "x86_64")]
+    if has_fma() {
+        // SAFETY: the processor has AVX2 and FMA (checked just above).
+        unsafe { forward_avx2(x, chain, len, rec_lo, rec_hi, cd) };
+        return;
+    }
+    let _ = has_fma;
+    forward_generic::<false>(x, chain, len, rec_lo, rec_hi, cd);
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn forward_avx2(
+    x: Option<&[f64]>,
+    chain: &mut [f64],
+    len: usize,
+    rec_lo: &[f64],
+    rec_hi: &[f64],
+    cd: &mut [f64],
+) {
+    forward_generic::<true>(x, chain, len, rec_lo, rec_hi, cd);
+}
+
+#[inline(always)]
+fn forward_generic<const FMA: bool>(
+    x: Option<&[f64]>,
+    chain: &mut [f64],
+    len: usize,
+    rec_lo: &[f64],
+    rec_hi: &[f64],
+    cd: &mut [f64],
+) {
+    let taps = rec_lo.len();
+    assert!(taps <= MAX_TAPS, "filters have at most {MAX_TAPS} taps");
+    let pairs = taps / 2;
+    let s0 = pairs - 1;
     let ne = len + (len & 1);
     let half = ne / 2;
-    let plen = phase_len(half, taps);
-    let (even, odd) = wrapped[..2 * plen].split_at_mut(plen);
-    let used = half + taps / 2 - 1;
-    let s0 = taps / 2 - 1;
-    // Interior: 2u − s0 ≥ 0 and 2u + 1 − s0 ≤ L − 1, where P[v] = x[v − s0] directly.
+    assert!(len >= 1 && cd.len() == half && chain.len() >= half);
+    // The samples the last chunk reads wrapped around (at most the first taps − 1; all of a
+    // short signal), saved before the chunks overwrite them.
+    let head_len = len.min(MAX_TAPS);
+    let mut head = [0.0f64; MAX_TAPS];
+    head[..head_len].copy_from_slice(match x {
+        Some(x) => &x[..head_len],
+        None => &chain[..head_len],
+    });
+    // The window of output k: E[u] = P[2u], O[u] = P[2u + 1] for u = k .. k + pairs − 1, with
+    // P[v] = xe[(v − s0) mod ne]. Interior u (lo ≤ u < hi) read x[2u − s0], x[2u + 1 − s0]
+    // directly; the others wrap around or repeat the last sample of an odd-length input.
+    let used = half + pairs - 1;
     let lo = s0.div_ceil(2).min(used);
     let hi = if len + s0 >= 2 {
         ((len + s0 - 2) / 2 + 1).clamp(lo, used)
     } else {
         lo
     };
-    let edge = |u: usize| {
-        (
-            x[wrap(2 * u, taps, ne).min(len - 1)],
-            x[wrap(2 * u + 1, taps, ne).min(len - 1)],
-        )
-    };
-    for u in (0..lo).chain(hi..used) {
-        (even[u], odd[u]) = edge(u);
-    }
-    if hi > lo {
-        let src = &x[2 * lo - s0..2 * hi - s0];
-        for ((e, o), p) in even[lo..hi]
-            .iter_mut()
-            .zip(odd[lo..hi].iter_mut())
-            .zip(src.chunks_exact(2))
-        {
-            *e = p[0];
-            *o = p[1];
-        }
-    }
-    even[used..].fill(0.0);
-    odd[used..].fill(0.0);
-}
-
-/// The forward compute: `wrapped` (filled by [`fill_forward`] for an input of length `len`)
-/// → `ca`, `cd` (each of length ceil(len/2)).
-pub(crate) fn forward_from(
-    len: usize,
-    rec_lo: &[f64],
-    rec_hi: &[f64],
-    wrapped: &[f64],
-    ca: &mut [f64],
-    cd: &mut [f64],
-) {
-    #[cfg(target_arch = "x86_64")]
-    if has_fma() {
-        // SAFETY: the processor has AVX2 and FMA (checked just above).
-        unsafe { forward_avx2(len, rec_lo, rec_hi, wrapped, ca, cd) };
-        return;
-    }
-    let _ = has_fma;
-    forward_generic::<false>(len, rec_lo, rec_hi, wrapped, ca, cd);
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn forward_avx2(
-    len: usize,
-    rec_lo: &[f64],
-    rec_hi: &[f64],
-    wrapped: &[f64],
-    ca: &mut [f64],
-    cd: &mut [f64],
-) {
-    forward_generic::<true>(len, rec_lo, rec_hi, wrapped, ca, cd);
-}
-
-#[inline(always)]
-fn forward_generic<const FMA: bool>(
-    len: usize,
-    rec_lo: &[f64],
-    rec_hi: &[f64],
-    wrapped: &[f64],
-    ca: &mut [f64],
-    cd: &mut [f64],
-) {
-    let taps = rec_lo.len();
-    let half = len.div_ceil(2);
-    let plen = phase_len(half, taps);
-    let (even, odd) = wrapped[..2 * plen].split_at(plen);
-    let pairs = taps / 2;
+    let mut even = [0.0f64; WINDOW];
+    let mut odd = [0.0f64; WINDOW];
     let mut k0 = 0;
     while k0 < half {
-        let mut a = [0.0f64; BLOCK];
-        let mut d = [0.0f64; BLOCK];
-        for l in 0..pairs {
-            let (h0, h1) = (rec_lo[2 * l], rec_lo[2 * l + 1]);
-            let (g0, g1) = (rec_hi[2 * l], rec_hi[2 * l + 1]);
-            let e = &even[k0 + l..k0 + l + BLOCK];
-            let o = &odd[k0 + l..k0 + l + BLOCK];
-            for k in 0..BLOCK {
-                a[k] = madd::<FMA>(h1, o[k], madd::<FMA>(h0, e[k], a[k]));
-                d[k] = madd::<FMA>(g1, o[k], madd::<FMA>(g0, e[k], d[k]));
+        let cnt = CHUNK.min(half - k0);
+        let end = k0 + cnt + pairs - 1;
+        {
+            let src: &[f64] = match x {
+                Some(x) => x,
+                None => &chain[..len],
+            };
+            // An edge position is either among the saved first samples or the last sample
+            // (position len − 1 ≥ half, which cA never overwrites).
+            let at = |v: usize| {
+                let t = wrap(v, taps, ne).min(len - 1);
+                if t < head_len {
+                    head[t]
+                } else {
+                    src[t]
+                }
+            };
+            let (a, b) = (lo.clamp(k0, end), hi.clamp(k0, end));
+            for u in (k0..a).chain(b..end) {
+                even[u - k0] = at(2 * u);
+                odd[u - k0] = at(2 * u + 1);
             }
-        }
-        let m = BLOCK.min(half - k0);
-        ca[k0..k0 + m].copy_from_slice(&a[..m]);
-        cd[k0..k0 + m].copy_from_slice(&d[..m]);
-        k0 += BLOCK;
-    }
-}
-
-/// Lengths of the inverse's padded coefficient arrays, and the number of output pairs:
-/// `(pad_len, used)`.
-fn inverse_sizes(half: usize, taps: usize) -> (usize, usize) {
-    let pairs = taps / 2;
-    let used = half + pairs - 1;
-    let blocks = used.div_ceil(BLOCK) * BLOCK;
-    (blocks + pairs - 1, used)
-}
-
-/// The inverse fill: `ca`, `cd` (each of length h) copied into `wrapped` (at least
-/// `wrapped_len(2h, taps)` values) with `taps/2 − 1` leading zeros and trailing zeros up to
-/// whole blocks, so that the compute step needs no bounds logic.
-pub(crate) fn fill_inverse(ca: &[f64], cd: &[f64], taps: usize, wrapped: &mut [f64]) {
-    fill_inverse_mapped(ca, cd, taps, wrapped, |w| w);
-}
-
-/// [`fill_inverse`] with `map` applied to each detail coefficient on its way into the scratch
-/// (a threshold, so that thresholding costs no pass of its own).
-#[inline]
-pub(crate) fn fill_inverse_mapped<F: Fn(f64) -> f64>(
-    ca: &[f64],
-    cd: &[f64],
-    taps: usize,
-    wrapped: &mut [f64],
-    map: F,
-) {
-    let half = ca.len();
-    let (pad_len, _) = inverse_sizes(half, taps);
-    debug_assert!(phase_len(half, taps) >= pad_len);
-    let (a_pad, rest) = wrapped.split_at_mut(pad_len);
-    let d_pad = &mut rest[..pad_len];
-    let lead = taps / 2 - 1;
-    for pad in [&mut *a_pad, &mut *d_pad] {
-        pad[..lead].fill(0.0);
-        pad[lead + half..].fill(0.0);
-    }
-    a_pad[lead..lead + half].copy_from_slice(ca);
-    for (p, &c) in d_pad[lead..lead + half].iter_mut().zip(cd) {
-        *p = map(c);
-    }
-}
-
-/// The inverse compute: `wrapped` (filled by [`fill_inverse`] for bands of length `half`)
-/// → `out` (length 2·half or 2·half − 1).
-pub(crate) fn inverse_from(
-    half: usize,
-    rec_lo: &[f64],
-    rec_hi: &[f64],
-    wrapped: &[f64],
-    out: &mut [f64],
-) {
-    #[cfg(target_arch = "x86_64")]
-    if has_fma() {
-        // SAFETY: the processor has AVX2 and FMA (checked just above).
-        unsafe { inverse_avx2(half, rec_lo, rec_hi, wrapped, out) };
-        return;
-    }
-    inverse_generic::<false>(half, rec_lo, rec_hi, wrapped, out);
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn inverse_avx2(
-    half: usize,
-    rec_lo: &[f64],
-    rec_hi: &[f64],
-    wrapped: &[f64],
-    out: &mut [f64],
-) {
-    inverse_generic::<true>(half, rec_lo, rec_hi, wrapped, out);
-}
-
-#[inline(always)]
-fn inverse_generic<const FMA: bool>(
-    half: usize,
-    rec_lo: &[f64],
-    rec_hi: &[f64],
-    wrapped: &[f64],
-    out: &mut [f64],
-) {
-    let ne = 2 * half;
-    let taps = rec_lo.len();
-    assert!(taps <= MAX_TAPS, "filters have at most {MAX_TAPS} taps");
-    let pairs = taps / 2;
-    // The adjoint: P̄[2k + i] += rec_lo[i] a[k] + rec_hi[i] d[k]. In polyphase gather form,
-    // with E/O the even/odd positions of P̄ (u = 0 .. half + pairs − 2):
-    //   E[u] = Σ_l rec_lo[2l] a[u − l] + rec_hi[2l] d[u − l]
-    //   O[u] = Σ_l rec_lo[2l + 1] a[u − l] + rec_hi[2l + 1] d[u − l]
-    // with a, d zero outside 0 .. half: a_pad[t] = a[t − (pairs − 1)] (see fill_inverse).
-    let (pad_len, used) = inverse_sizes(half, taps);
-    let (a_pad, rest) = wrapped.split_at(pad_len);
-    let d_pad = &rest[..pad_len];
-    let lead = pairs - 1;
-    let len = out.len();
-    debug_assert!(len == ne || len + 1 == ne);
-    // P̄[v] lands on xe[(v − s0) mod Ne], s0 = pairs − 1. The Ne positions v in
-    // [s0, Ne + s0) map one to one onto 0 .. Ne and are stored directly; the 2·s0 others wrap
-    // around and are added afterwards (from `stash`). The repeated last sample of an
-    // odd-length signal (t = len) is dropped.
-    let s0 = lead;
-    let mut stash = [0.0f64; MAX_TAPS];
-    let mut u0 = 0;
-    while u0 < used {
-        let mut e = [0.0f64; BLOCK];
-        let mut o = [0.0f64; BLOCK];
-        for l in 0..pairs {
-            // a[u − l] = a_pad[u − l + lead]
-            let start = u0 + lead - l;
-            let av = &a_pad[start..start + BLOCK];
-            let dv = &d_pad[start..start + BLOCK];
-            let (h0, h1) = (rec_lo[2 * l], rec_lo[2 * l + 1]);
-            let (g0, g1) = (rec_hi[2 * l], rec_hi[2 * l + 1]);
-            for k in 0..BLOCK {
-                e[k] = madd::<FMA>(g0, dv[k], madd::<FMA>(h0, av[k], e[k]));
-                o[k] = madd::<FMA>(g1, dv[k], madd::<FMA>(h1, av[k], o[k]));
-            }
-        }
-        let m = BLOCK.min(used - u0);
-        let (v_first, v_last) = (2 * u0, 2 * (u0 + m) - 1);
-        if v_first >= s0 && v_last < ne + s0 && v_last - s0 < len {
-            // The whole block is interior: interleave E and O into the output.
-            let dst = &mut out[v_first - s0..=v_last - s0];
-            for (k, p) in dst.chunks_exact_mut(2).enumerate() {
-                p[0] = e[k];
-                p[1] = o[k];
-            }
-        } else {
-            for k in 0..m {
-                for (v, val) in [(2 * (u0 + k), e[k]), (2 * (u0 + k) + 1, o[k])] {
-                    if v < s0 {
-                        stash[v] = val;
-                    } else if v >= ne + s0 {
-                        stash[s0 + v - (ne + s0)] = val;
-                    } else if v - s0 < len {
-                        out[v - s0] = val;
-                    }
+            if b > a {
+                let pairs_in = src[2 * a - s0..2 * b - s0].chunks_exact(2);
+                for ((e, o), p) in even[a - k0..b - k0]
+                    .iter_mut()
+                    .zip(odd[a - k0..b - k0].iter_mut())
+                    .zip(pairs_in)
+                {
+                    *e = p[0];
+                    *o = p[1];
                 }
             }
         }
-        u0 += BLOCK;
-    }
-    for (i, &val) in stash[..2 * s0].iter().enumerate() {
-        let v = if i < s0 { i } else { ne + i };
-        let t = wrap(v, taps, ne);
-        if t < len {
-            out[t] += val;
+        let mut b0 = 0;
+        while b0 < cnt {
+            let mut a = [0.0f64; BLOCK];
+            let mut d = [0.0f64; BLOCK];
+            for l in 0..pairs {
+                let (h0, h1) = (rec_lo[2 * l], rec_lo[2 * l + 1]);
+                let (g0, g1) = (rec_hi[2 * l], rec_hi[2 * l + 1]);
+                let e = &even[b0 + l..b0 + l + BLOCK];
+                let o = &odd[b0 + l..b0 + l + BLOCK];
+                for k in 0..BLOCK {
+                    a[k] = madd::<FMA>(h1, o[k], madd::<FMA>(h0, e[k], a[k]));
+                    d[k] = madd::<FMA>(g1, o[k], madd::<FMA>(g0, e[k], d[k]));
+                }
+            }
+            let m = BLOCK.min(cnt - b0);
+            let k = k0 + b0;
+            if m == BLOCK {
+                // A fixed-size copy: stores, not a call to memcpy.
+                chain[k..k + BLOCK].copy_from_slice(&a);
+                cd[k..k + BLOCK].copy_from_slice(&d);
+            } else {
+                chain[k..k + m].copy_from_slice(&a[..m]);
+                cd[k..k + m].copy_from_slice(&d[..m]);
+            }
+            b0 += BLOCK;
         }
+        k0 += cnt;
+    }
+}
+
+/// One inverse level: cA_j in `chain[..half]` and cD_j in `cd` (half values, each mapped by
+/// `map` as it is read, e.g. a threshold) → the level's input, `len` = 2·half or 2·half − 1
+/// values, written to `chain[..len]` over cA_j.
+///
+/// The adjoint of the forward level, in periodic gather form over the output phases: with
+/// indices taken mod half,
+///
+/// ```text
+/// E[u] = Σ_l rec_lo[2l] a[u − l] + rec_hi[2l] d[u − l]            u = 0 .. half − 1
+/// O[u] = Σ_l rec_lo[2l + 1] a[u − l] + rec_hi[2l + 1] d[u − l]
+/// out[(2u − s0) mod ne] = E[u],  out[(2u + 1 − s0) mod ne] = O[u],  s0 = taps/2 − 1
+/// ```
+///
+/// (the repeated last sample of an odd-length input, position ne − 1, is dropped).
+pub(crate) fn inverse_level<F: Fn(f64) -> f64>(
+    chain: &mut [f64],
+    half: usize,
+    len: usize,
+    rec_lo: &[f64],
+    rec_hi: &[f64],
+    cd: &[f64],
+    map: F,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if has_fma() {
+        // SAFETY: the processor has AVX2 and FMA (checked just above).
+        unsafe { inverse_avx2(chain, half, len, rec_lo, rec_hi, cd, map) };
+        return;
+    }
+    inverse_generic::<false, F>(chain, half, len, rec_lo, rec_hi, cd, map);
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn inverse_avx2<F: Fn(f64) -> f64>(
+    chain: &mut [f64],
+    half: usize,
+    len: usize,
+    rec_lo: &[f64],
+    rec_hi: &[f64],
+    cd: &[f64],
+    map: F,
+) {
+    inverse_generic::<true, F>(chain, half, len, rec_lo, rec_hi, cd, map);
+}
+
+#[inline(always)]
+fn inverse_generic<const FMA: bool, F: Fn(f64) -> f64>(
+    chain: &mut [f64],
+    half: usize,
+    len: usize,
+    rec_lo: &[f64],
+    rec_hi: &[f64],
+    cd: &[f64],
+    map: F,
+) {
+    let taps = rec_lo.len();
+    assert!(taps <= MAX_TAPS, "filters have at most {MAX_TAPS} taps");
+    let pairs = taps / 2;
+    let s0 = pairs - 1;
+    let ne = 2 * half;
+    assert!(half >= 1 && cd.len() == half && (len == ne || len + 1 == ne) && chain.len() >= len);
+    // The top of cA_j, which the bottom chunk reads wrapped around after the chunks above
+    // have overwritten it (all of a short band).
+    let tail_len = half.min(MAX_TAPS);
+    let tail_start = half - tail_len;
+    let mut tail = [0.0f64; MAX_TAPS];
+    tail[..tail_len].copy_from_slice(&chain[tail_start..half]);
+    let mut a_win = [0.0f64; WINDOW];
+    let mut d_win = [0.0f64; WINDOW];
+    // nonzero[s]: whether d_win[s·IBLOCK .. (s + 1)·IBLOCK] (within the chunk's width) holds a
+    // nonzero value (a bitwise OR, which vectorises; the shift drops the sign of −0).
+    let mut nonzero = [false; WINDOW.div_ceil(IBLOCK)];
+    let mut u0 = (half - 1) / CHUNK * CHUNK;
+    loop {
+        let cnt = CHUNK.min(half - u0);
+        let width = cnt + s0;
+        // a_win[i] = a[(u0 − s0 + i) mod half], d_win likewise (mapped).
+        if u0 >= s0 {
+            a_win[..width].copy_from_slice(&chain[u0 - s0..u0 - s0 + width]);
+            for (w, &c) in d_win[..width].iter_mut().zip(&cd[u0 - s0..u0 - s0 + width]) {
+                *w = map(c);
+            }
+        } else {
+            for i in 0..width {
+                let t = (u0 + i + half * pairs - s0) % half;
+                a_win[i] = if u0 + i < s0 && t >= tail_start {
+                    tail[t - tail_start]
+                } else {
+                    chain[t]
+                };
+                d_win[i] = map(cd[t]);
+            }
+        }
+        for (flag, seg) in nonzero.iter_mut().zip(d_win[..width].chunks(IBLOCK)) {
+            *flag = seg.iter().fold(0u64, |acc, v| acc | (v.to_bits() << 1)) != 0;
+        }
+        let mut b0 = 0;
+        while b0 < cnt {
+            let mut e = [0.0f64; IBLOCK];
+            let mut o = [0.0f64; IBLOCK];
+            let window_end = (b0 + IBLOCK + s0).min(width);
+            if nonzero[b0 / IBLOCK..window_end.div_ceil(IBLOCK)].contains(&true) {
+                for l in 0..pairs {
+                    let start = b0 + s0 - l;
+                    let av = &a_win[start..start + IBLOCK];
+                    let dv = &d_win[start..start + IBLOCK];
+                    let (h0, h1) = (rec_lo[2 * l], rec_lo[2 * l + 1]);
+                    let (g0, g1) = (rec_hi[2 * l], rec_hi[2 * l + 1]);
+                    for k in 0..IBLOCK {
+                        e[k] = madd::<FMA>(g0, dv[k], madd::<FMA>(h0, av[k], e[k]));
+                        o[k] = madd::<FMA>(g1, dv[k], madd::<FMA>(h1, av[k], o[k]));
+                    }
+                }
+            } else {
+                for l in 0..pairs {
+                    let start = b0 + s0 - l;
+                    let av = &a_win[start..start + IBLOCK];
+                    let (h0, h1) = (rec_lo[2 * l], rec_lo[2 * l + 1]);
+                    for k in 0..IBLOCK {
+                        e[k] = madd::<FMA>(h0, av[k], e[k]);
+                        o[k] = madd::<FMA>(h1, av[k], o[k]);
+                    }
+                }
+            }
+            // Keeps the accumulators in their natural layout: without it LLVM moves the
+            // interleave below into the tap loop as shuffles, and the approximation-only
+            // blocks run at half speed.
+            #[cfg(not(target_arch = "wasm32"))]
+            let (e, o) = std::hint::black_box((e, o));
+            let m = IBLOCK.min(cnt - b0);
+            let u = u0 + b0;
+            let (v_first, v_last) = (2 * u, 2 * (u + m) - 1);
+            if v_first >= s0 && v_last - s0 < len {
+                // The whole block lands in order: interleave E and O into the output.
+                let dst = &mut chain[v_first - s0..=v_last - s0];
+                for (k, p) in dst.chunks_exact_mut(2).enumerate() {
+                    p[0] = e[k];
+                    p[1] = o[k];
+                }
+            } else {
+                for k in 0..m {
+                    for (v, val) in [(2 * (u + k), e[k]), (2 * (u + k) + 1, o[k])] {
+                        let t = (v + ne - s0 % ne) % ne;
+                        if t < len {
+                            chain[t] = val;
+                        }
+                    }
+                }
+            }
+            b0 += IBLOCK;
+        }
+        if u0 == 0 {
+            break;
+        }
+        u0 -= CHUNK;
     }
 }
 #[cfg(test)]
@@ -375,41 +424,96 @@ mod tests {
         (a, d)
     }
 
-    /// Both copies of each kernel (portable and FMA) agree with the formula and each other,
-    /// whichever the processor would pick.
+    /// The adjoint of [`naive_forward`] with the extension dropped: `out[t] += lo[i] a[k] +
+    /// hi[i] d[k]` at `t = (2k + i − taps/2 + 1) mod ne`, for t < n.
+    fn naive_inverse(a: &[f64], d: &[f64], lo: &[f64], hi: &[f64], n: usize) -> Vec<f64> {
+        let (h, f) = (a.len(), lo.len());
+        let ne = 2 * h;
+        let mut out = vec![0.0; ne];
+        for k in 0..h {
+            for i in 0..f {
+                out[wrap(2 * k + i, f, ne)] += lo[i] * a[k] + hi[i] * d[k];
+            }
+        }
+        out.truncate(n);
+        out
+    }
+
+    fn forward(fma: bool, x: Option<&[f64]>, chain: &mut [f64], n: usize, w: &Wavelet) -> Vec<f64> {
+        let mut d = vec![f64::NAN; n.div_ceil(2)];
+        let (lo, hi) = (w.rec_lo(), w.rec_hi());
+        if fma {
+            forward_generic::<true>(x, chain, n, lo, hi, &mut d);
+        } else {
+            forward_generic::<false>(x, chain, n, lo, hi, &mut d);
+        }
+        d
+    }
+
+    fn inverse(fma: bool, chain: &mut [f64], n: usize, d: &[f64], w: &Wavelet) {
+        let (lo, hi) = (w.rec_lo(), w.rec_hi());
+        if fma {
+            inverse_generic::<true, _>(chain, d.len(), n, lo, hi, d, |v| v);
+        } else {
+            inverse_generic::<false, _>(chain, d.len(), n, lo, hi, d, |v| v);
+        }
+    }
+
+    /// Both copies of each level (portable and FMA) agree with the literal formulas, reading
+    /// the input from a separate slice or in place, on lengths from 1 to several chunks, and
+    /// with detail bands that are mostly zero (the inverse's skipped blocks).
     #[test]
     fn portable_and_fma_copies_agree_with_the_formula() {
-        for name in ["haar", "db2", "db10", "coif5", "db20"] {
-            let w = Wavelet::new(name).unwrap();
-            let (lo, hi) = (w.rec_lo(), w.rec_hi());
-            for n in [
-                1usize, 2, 3, 4, 5, 7, 9, 16, 17, 19, 20, 21, 33, 38, 39, 40, 41, 100, 257,
-            ] {
+        let sizes = (1usize..=41).chain([
+            64,
+            65,
+            100,
+            257,
+            1023,
+            1024,
+            1025,
+            2 * CHUNK + 37,
+            4 * CHUNK + 1,
+        ]);
+        for n in sizes {
+            for name in ["haar", "db2", "db10", "coif5", "db20"] {
+                let w = Wavelet::new(name).unwrap();
+                let (lo, hi) = (w.rec_lo(), w.rec_hi());
                 let x: Vec<f64> = (0..n).map(|i| ((i * 37 % 11) as f64 - 5.0) / 3.0).collect();
                 let (na, nd) = naive_forward(&x, lo, hi);
                 let h = n.div_ceil(2);
-                let mut scratch = vec![f64::NAN; wrapped_len(n, lo.len())];
                 for fma in [false, true] {
-                    let (mut a, mut d) = (vec![0.0; h], vec![0.0; h]);
-                    fill_forward(&x, lo.len(), &mut scratch);
-                    if fma {
-                        forward_generic::<true>(n, lo, hi, &scratch, &mut a, &mut d);
-                    } else {
-                        forward_generic::<false>(n, lo, hi, &scratch, &mut a, &mut d);
-                    }
+                    let mut chain = vec![f64::NAN; h];
+                    let d = forward(fma, Some(&x), &mut chain, n, &w);
+                    let mut in_place = x.clone();
+                    let d2 = forward(fma, None, &mut in_place, n, &w);
                     for k in 0..h {
-                        assert!((a[k] - na[k]).abs() < 1e-13 && (d[k] - nd[k]).abs() < 1e-13);
+                        let ok = |a: f64, b: f64| (a - b).abs() < 1e-13;
+                        assert!(
+                            ok(chain[k], na[k]) && ok(d[k], nd[k]),
+                            "{name} n={n} fma={fma}"
+                        );
+                        assert!(chain[k] == in_place[k] && d[k] == d2[k]);
                     }
+                    // Perfect reconstruction, and the naive adjoint on sparse details.
                     let mut y = vec![f64::NAN; n];
-                    let mut s2 = vec![f64::NAN; wrapped_len(2 * h, lo.len())];
-                    fill_inverse(&a, &d, lo.len(), &mut s2);
-                    if fma {
-                        inverse_generic::<true>(h, lo, hi, &s2, &mut y);
-                    } else {
-                        inverse_generic::<false>(h, lo, hi, &s2, &mut y);
-                    }
+                    y[..h].copy_from_slice(&chain[..h]);
+                    inverse(fma, &mut y, n, &d, &w);
                     for t in 0..n {
                         assert!((y[t] - x[t]).abs() < 1e-12, "{name} n={n} fma={fma}");
+                    }
+                    let sparse: Vec<f64> = (0..h)
+                        .map(|k| if k % 97 == 3 || k + 1 == h { d[k] } else { 0.0 })
+                        .collect();
+                    let want = naive_inverse(&chain[..h], &sparse, lo, hi, n);
+                    let mut y = vec![f64::NAN; n];
+                    y[..h].copy_from_slice(&chain[..h]);
+                    inverse(fma, &mut y, n, &sparse, &w);
+                    for t in 0..n {
+                        assert!(
+                            (y[t] - want[t]).abs() < 1e-12,
+                            "{name} n={n} fma={fma} sparse"
+                        );
                     }
                 }
             }

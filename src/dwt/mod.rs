@@ -27,7 +27,7 @@ pub use symmetric::SymmetricDwt;
 
 use crate::error::{check_signal, Error, Result};
 use crate::wavelet::Wavelet;
-use kernel::{fill_forward, fill_inverse, forward_from, inverse_from, wrapped_len};
+use kernel::{forward_level, inverse_level};
 
 /// Wavelet coefficients of a J-level decomposition, coarsest first.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -133,10 +133,10 @@ impl Dwt {
         self.lengths[self.level + 1 - m]
     }
 
-    /// Length of the scratch slice the `_with_scratch` methods need: one level's polyphase
-    /// buffer (about n values) and the first approximation band (n/2 values).
+    /// Length of the scratch slice the `_with_scratch` methods need: the first approximation
+    /// band, ceil(n/2) values (the levels stream through small buffers of their own).
     pub fn scratch_len(&self) -> usize {
-        wrapped_len(self.length, self.wavelet.len()) + self.length.div_ceil(2)
+        self.length.div_ceil(2)
     }
 
     /// Empty coefficient arrays of the right lengths, for [`Dwt::decompose_with_scratch`].
@@ -176,25 +176,22 @@ impl Dwt {
         check_signal(x)?;
         self.check_coeffs(out)?;
         self.check_scratch(scratch, self.scratch_len())?;
-        let (wrapped, approx_buf) =
-            scratch.split_at_mut(wrapped_len(self.length, self.wavelet.len()));
         let (lo, hi) = (self.wavelet.rec_lo(), self.wavelet.rec_hi());
-        let taps = lo.len();
-        // Level j reads its input (x, then the approximation in approx_buf) into `wrapped`
-        // first, so its approximation can overwrite that input in approx_buf.
+        // Level 1 reads x; each level writes its approximation over its input in `scratch`.
         for j in 1..=self.level {
-            let len_in = self.lengths[j - 1];
-            let len_out = self.lengths[j];
             let m = self.level + 1 - j; // detail of level j is scale m
-            let input = if j == 1 { x } else { &approx_buf[..len_in] };
-            fill_forward(input, taps, wrapped);
-            let ca = if j == self.level {
-                &mut out.approx[..]
-            } else {
-                &mut approx_buf[..len_out]
-            };
-            forward_from(len_in, lo, hi, wrapped, ca, &mut out.details[m - 1]);
+            let src = (j == 1).then_some(x);
+            forward_level(
+                src,
+                scratch,
+                self.lengths[j - 1],
+                lo,
+                hi,
+                &mut out.details[m - 1],
+            );
         }
+        out.approx
+            .copy_from_slice(&scratch[..self.lengths[self.level]]);
         Ok(())
     }
 
@@ -203,13 +200,14 @@ impl Dwt {
     /// # Errors
     /// [`Error::LengthMismatch`] when a band does not have the planned length.
     pub fn reconstruct(&self, coeffs: &Coeffs) -> Result<Vec<f64>> {
+        self.check_coeffs(coeffs)?;
         let mut out = vec![0.0; self.length];
-        let mut scratch = vec![0.0; self.scratch_len()];
-        self.reconstruct_with_scratch(coeffs, &mut out, &mut scratch)?;
+        self.inverse_into(coeffs, &mut out);
         Ok(out)
     }
 
-    /// Reconstructs into `out` (n values) using `scratch` (at least [`Dwt::scratch_len`]).
+    /// Reconstructs into `out` (n values). `scratch` (at least [`Dwt::scratch_len`] values) is
+    /// checked but no longer used: the levels run in place in `out`.
     ///
     /// # Errors
     /// As [`Dwt::reconstruct`].
@@ -222,30 +220,27 @@ impl Dwt {
         self.check_coeffs(coeffs)?;
         self.check_len("output", self.length, out.len())?;
         self.check_scratch(scratch, self.scratch_len())?;
-        let (wrapped, approx_buf) =
-            scratch.split_at_mut(wrapped_len(self.length, self.wavelet.len()));
-        let (lo, hi) = (self.wavelet.rec_lo(), self.wavelet.rec_hi());
-        let taps = lo.len();
-        // Level j reads cA_j and cD_j into `wrapped`, then writes cA_(j−1) over cA_j in
-        // approx_buf (or the signal into `out` at j = 1).
-        for j in (1..=self.level).rev() {
-            let len_out = self.lengths[j - 1];
-            let m = self.level + 1 - j;
-            let half = self.lengths[j];
-            let ca = if j == self.level {
-                &coeffs.approx[..]
-            } else {
-                &approx_buf[..half]
-            };
-            fill_inverse(ca, &coeffs.details[m - 1], taps, wrapped);
-            let dst = if j == 1 {
-                &mut out[..]
-            } else {
-                &mut approx_buf[..len_out]
-            };
-            inverse_from(half, lo, hi, wrapped, dst);
-        }
+        self.inverse_into(coeffs, out);
         Ok(())
+    }
+
+    /// The inverse levels, in place in `out` (n values; `coeffs` checked).
+    fn inverse_into(&self, coeffs: &Coeffs, out: &mut [f64]) {
+        let (lo, hi) = (self.wavelet.rec_lo(), self.wavelet.rec_hi());
+        // The levels expand in place in `out`: cA_J, then cA_(J−1) over it, ... the signal.
+        out[..self.lengths[self.level]].copy_from_slice(&coeffs.approx);
+        for j in (1..=self.level).rev() {
+            let m = self.level + 1 - j;
+            inverse_level(
+                out,
+                self.lengths[j],
+                self.lengths[j - 1],
+                lo,
+                hi,
+                &coeffs.details[m - 1],
+                |w| w,
+            );
+        }
     }
 
     fn check_scratch(&self, scratch: &[f64], needed: usize) -> Result<()> {

@@ -9,13 +9,14 @@
 //! odd input; each odd input adds one value (the repeated last sample of PyWavelets'
 //! extension), so it is at most n + J.
 //!
-//! # Why in place works
-//! Each level copies its input into the scratch before writing its outputs (see the kernel's
-//! fill/compute split). Level j reads cA_(j−1) from the front of the buffer and writes cA_j
-//! back to the front and cD_j to its final place; cD_j's slot lies beyond every value a later
-//! level writes. The inverse runs the same steps backwards.
+//! # The chain buffer
+//! The levels stream (see the kernel's docs): level j reads cA_(j−1) from the chain and
+//! writes cA_j over its front, and cD_j straight to its place in the packed buffer. Level 1
+//! reads the signal from the caller's slice or from the chain itself, so a signal handed over
+//! by value is transformed with no copy. The inverse runs the other way: cA_J is copied to the
+//! chain, each level expands it in place, and the chain ends holding the signal.
 
-use super::kernel::{fill_forward, fill_inverse_mapped, forward_from, inverse_from, wrapped_len};
+use super::kernel::{forward_level, inverse_level};
 use super::Dwt;
 use crate::error::{check_signal, Result};
 
@@ -36,10 +37,9 @@ impl Dwt {
         offsets
     }
 
-    /// Length of the scratch slice the packed transforms need (one level's polyphase buffer,
-    /// n values and a few filter lengths).
+    /// Length of the scratch slice the packed transforms need: the chain, n values.
     pub fn packed_scratch_len(&self) -> usize {
-        wrapped_len(self.length, self.wavelet.len())
+        self.length
     }
 
     /// Decomposes `x` (n samples) into `buf` ([`Dwt::packed_len`] values, layout in the
@@ -52,7 +52,7 @@ impl Dwt {
         self.check_len("signal", self.length, x.len())?;
         check_signal(x)?;
         self.check_packed(buf, scratch)?;
-        self.forward_packed(Some(x), buf, scratch);
+        self.forward_packed(Some(x), scratch, buf);
         Ok(())
     }
 
@@ -63,8 +63,10 @@ impl Dwt {
     /// As [`Dwt::decompose_packed`].
     pub fn decompose_packed_in_place(&self, buf: &mut [f64], scratch: &mut [f64]) -> Result<()> {
         self.check_packed(buf, scratch)?;
-        check_signal(&buf[..self.length])?;
-        self.forward_packed(None, buf, scratch);
+        let n = self.length;
+        check_signal(&buf[..n])?;
+        scratch[..n].copy_from_slice(&buf[..n]);
+        self.forward_packed(None, scratch, buf);
         Ok(())
     }
 
@@ -91,43 +93,45 @@ impl Dwt {
         map: F,
     ) -> Result<()> {
         self.check_packed(buf, scratch)?;
-        let (lo, hi) = (self.wavelet.rec_lo(), self.wavelet.rec_hi());
-        let offsets = self.packed_offsets();
-        for j in (1..=self.level).rev() {
-            let m = self.level + 1 - j;
-            let half = self.lengths[j];
-            let start = offsets[m];
-            let (ca, cd) = (&buf[..half], &buf[start..start + half]);
-            fill_inverse_mapped(ca, cd, lo.len(), scratch, |w| map(m, w));
-            // cA_(j−1) (lengths[j − 1] ≤ 2·half ≤ offsets[m] values) overwrites cA_j and the
-            // coarser bands, which the fill has copied.
-            inverse_from(half, lo, hi, scratch, &mut buf[..self.lengths[j - 1]]);
-        }
+        let n = self.length;
+        self.inverse_packed(buf, scratch, map);
+        buf[..n].copy_from_slice(&scratch[..n]);
         Ok(())
     }
 
-    /// The forward levels; level 1 reads `x` when given, else `buf[..n]`.
-    pub(crate) fn forward_packed(&self, x: Option<&[f64]>, buf: &mut [f64], scratch: &mut [f64]) {
+    /// The forward levels: the signal is `x` when given, else `chain[..n]`; `chain` (n values)
+    /// ends holding cA_J at its front, `bands` ([`Dwt::packed_len`] values) the packed bands.
+    pub(crate) fn forward_packed(&self, x: Option<&[f64]>, chain: &mut [f64], bands: &mut [f64]) {
         let (lo, hi) = (self.wavelet.rec_lo(), self.wavelet.rec_hi());
         let offsets = self.packed_offsets();
         for j in 1..=self.level {
             let m = self.level + 1 - j;
-            let (len_in, half) = (self.lengths[j - 1], self.lengths[j]);
-            match (j, x) {
-                (1, Some(x)) => fill_forward(x, lo.len(), scratch),
-                _ => fill_forward(&buf[..len_in], lo.len(), scratch),
-            }
-            let start = offsets[m];
-            // cA_j at the front, cD_j at offsets[m] ≥ half (the slots do not overlap).
-            let (front, rest) = buf.split_at_mut(start);
-            forward_from(
-                len_in,
-                lo,
-                hi,
-                scratch,
-                &mut front[..half],
-                &mut rest[..half],
-            );
+            let half = self.lengths[j];
+            let cd = &mut bands[offsets[m]..offsets[m] + half];
+            let src = if j == 1 { x } else { None };
+            forward_level(src, chain, self.lengths[j - 1], lo, hi, cd);
+        }
+        let top = self.lengths[self.level];
+        bands[..top].copy_from_slice(&chain[..top]);
+    }
+
+    /// The inverse levels from the packed `bands`, each detail coefficient w of scale m read
+    /// as `map(m, w)`: the n-sample signal is written to `chain[..n]`.
+    pub(crate) fn inverse_packed<F: Fn(usize, f64) -> f64>(
+        &self,
+        bands: &[f64],
+        chain: &mut [f64],
+        map: F,
+    ) {
+        let (lo, hi) = (self.wavelet.rec_lo(), self.wavelet.rec_hi());
+        let offsets = self.packed_offsets();
+        let top = self.lengths[self.level];
+        chain[..top].copy_from_slice(&bands[..top]);
+        for j in (1..=self.level).rev() {
+            let m = self.level + 1 - j;
+            let half = self.lengths[j];
+            let cd = &bands[offsets[m]..offsets[m] + half];
+            inverse_level(chain, half, self.lengths[j - 1], lo, hi, cd, |w| map(m, w));
         }
     }
 
