@@ -16,19 +16,35 @@ pub(crate) fn zeroed(n: usize) -> Vec<f64> {
     v
 }
 
+/// A buffer for `n` values that the caller fills completely: [`Vec::spare_capacity_mut`]
+/// of an empty vector of capacity `n` (no pass to zero it), with the huge-page advice.
+pub(crate) fn for_filling(n: usize) -> Vec<f64> {
+    let v: Vec<f64> = Vec::with_capacity(n);
+    #[cfg(target_os = "linux")]
+    {
+        // The advice needs the address range only, not initialised values.
+        let bytes = n * std::mem::size_of::<f64>();
+        advise_range(v.as_ptr() as usize, bytes);
+    }
+    v
+}
+
 #[cfg(target_os = "linux")]
 fn advise_huge_pages(v: &[f64]) {
-    let bytes = std::mem::size_of_val(v);
+    advise_range(v.as_ptr() as usize, std::mem::size_of_val(v));
+}
+
+#[cfg(target_os = "linux")]
+fn advise_range(start: usize, bytes: usize) {
     if bytes < HUGE_MIN {
         return;
     }
     // madvise needs a page-aligned start: advise the whole pages inside the buffer.
     const PAGE: usize = 4096;
-    let start = v.as_ptr() as usize;
     let first = start.div_ceil(PAGE) * PAGE;
     let end = (start + bytes) / PAGE * PAGE;
     if end > first {
-        // SAFETY: [first, end) lies inside the live allocation of `v`; MADV_HUGEPAGE only
+        // SAFETY: [first, end) lies inside a live allocation of the caller's; MADV_HUGEPAGE only
         // changes how the kernel backs those pages, never their contents or validity. A
         // failure (EINVAL without THP support) leaves the buffer as it was, so it is ignored.
         unsafe {

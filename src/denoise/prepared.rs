@@ -103,14 +103,16 @@ pub(crate) fn prepare(input: Input<'_>, o: &EstimateOptions) -> Result<Prepared>
     let plan = Plan::new(&wavelet, n, o.level, o.transform, o.mode)?;
     let (bands, trend, work) = match &plan {
         Plan::Periodic(dwt) => {
-            let mut bands = crate::alloc::zeroed(dwt.packed_len());
+            let total = dwt.packed_len();
+            let mut bands = crate::alloc::for_filling(total);
+            let slots = &mut bands.spare_capacity_mut()[..total];
             // The chain (n values) holds the signal when it is owned, scaled or detrended, and
             // each level's approximation; afterwards it is the rules' scratch, and the inverse
             // writes the output into it.
             let (chain, trend) = match input {
                 Input::Borrowed(x) if k == 0 && o.detrend == detrend::Detrend::None => {
                     let mut chain = crate::alloc::zeroed(n);
-                    dwt.forward_packed(Some(x), &mut chain, &mut bands);
+                    dwt.forward_packed(Some(x), &mut chain, slots);
                     (chain, (0.0, 0.0))
                 }
                 input => {
@@ -121,10 +123,12 @@ pub(crate) fn prepare(input: Input<'_>, o: &EstimateOptions) -> Result<Prepared>
                     crate::scale::apply(&mut chain, -k);
                     let trend = o.detrend.fit(&chain);
                     detrend::apply(&mut chain, trend, -1.0);
-                    dwt.forward_packed(None, &mut chain, &mut bands);
+                    dwt.forward_packed(None, &mut chain, slots);
                     (chain, trend)
                 }
             };
+            // SAFETY: forward_packed wrote all `total` values (see its docs).
+            unsafe { bands.set_len(total) };
             let offsets = dwt.packed_offsets();
             let dwt = dwt.clone();
             (

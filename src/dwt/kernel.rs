@@ -46,6 +46,8 @@
 //! zero, runs the approximation taps only: half the multiply-adds. The result is the same,
 //! since the skipped terms are exact zeros.
 
+use std::mem::MaybeUninit;
+
 /// Outputs per register block: two accumulator blocks (a and d, or e and o). 16 values are
 /// 4 + 4 AVX2 registers natively. In WebAssembly (f64x2) longer blocks measured faster in
 /// Node, whatever the spills: 8 → 16 → 32 outputs gave 38 → 30.5 → 27.5 ms for a 2^20
@@ -69,6 +71,21 @@ pub(crate) const MAX_TAPS: usize = 64;
 /// Length of a chunk's polyphase window: CHUNK outputs rounded to whole blocks, plus the
 /// filter's tap pairs minus one.
 const WINDOW: usize = CHUNK + MAX_TAPS / 2;
+
+/// Copies `src` into the (possibly uninitialised) `dst` of the same length.
+#[inline(always)]
+fn write(dst: &mut [MaybeUninit<f64>], src: &[f64]) {
+    for (d, &v) in dst.iter_mut().zip(src) {
+        d.write(v);
+    }
+}
+
+/// `s` as a slice the forward level may write to (it only ever writes initialised values).
+pub(crate) fn as_out(s: &mut [f64]) -> &mut [MaybeUninit<f64>] {
+    // SAFETY: MaybeUninit<f64> has the layout of f64, and the kernels only store initialised
+    // f64 values through the returned slice, so `s` stays initialised.
+    unsafe { &mut *(s as *mut [f64] as *mut [MaybeUninit<f64>]) }
+}
 
 /// Wrapped index `(u + s) mod ne` with `s = 1 − taps/2`, without a division in the common
 /// case (the loops run more than once only when the filter is longer than the signal).
@@ -117,7 +134,7 @@ pub(crate) fn forward_level(
     len: usize,
     rec_lo: &[f64],
     rec_hi: &[f64],
-    cd: &mut [f64],
+    cd: &mut [MaybeUninit<f64>],
 ) {
     #[cfg(target_arch = "x86_64")]
     if has_fma() {
@@ -137,7 +154,7 @@ unsafe fn forward_avx2(
     len: usize,
     rec_lo: &[f64],
     rec_hi: &[f64],
-    cd: &mut [f64],
+    cd: &mut [MaybeUninit<f64>],
 ) {
     forward_generic::<true>(x, chain, len, rec_lo, rec_hi, cd);
 }
@@ -149,7 +166,7 @@ fn forward_generic<const FMA: bool>(
     len: usize,
     rec_lo: &[f64],
     rec_hi: &[f64],
-    cd: &mut [f64],
+    cd: &mut [MaybeUninit<f64>],
 ) {
     let taps = rec_lo.len();
     assert!(taps <= MAX_TAPS, "filters have at most {MAX_TAPS} taps");
@@ -233,10 +250,10 @@ fn forward_generic<const FMA: bool>(
             if m == BLOCK {
                 // A fixed-size copy: stores, not a call to memcpy.
                 chain[k..k + BLOCK].copy_from_slice(&a);
-                cd[k..k + BLOCK].copy_from_slice(&d);
+                write(&mut cd[k..k + BLOCK], &d);
             } else {
                 chain[k..k + m].copy_from_slice(&a[..m]);
-                cd[k..k + m].copy_from_slice(&d[..m]);
+                write(&mut cd[k..k + m], &d[..m]);
             }
             b0 += BLOCK;
         }
@@ -443,9 +460,9 @@ mod tests {
         let mut d = vec![f64::NAN; n.div_ceil(2)];
         let (lo, hi) = (w.rec_lo(), w.rec_hi());
         if fma {
-            forward_generic::<true>(x, chain, n, lo, hi, &mut d);
+            forward_generic::<true>(x, chain, n, lo, hi, as_out(&mut d));
         } else {
-            forward_generic::<false>(x, chain, n, lo, hi, &mut d);
+            forward_generic::<false>(x, chain, n, lo, hi, as_out(&mut d));
         }
         d
     }

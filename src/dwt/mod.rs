@@ -27,7 +27,7 @@ pub use symmetric::SymmetricDwt;
 
 use crate::error::{check_signal, Error, Result};
 use crate::wavelet::Wavelet;
-use kernel::{forward_level, inverse_level};
+use kernel::{as_out, forward_level, inverse_level};
 
 /// Wavelet coefficients of a J-level decomposition, coarsest first.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -187,7 +187,7 @@ impl Dwt {
                 self.lengths[j - 1],
                 lo,
                 hi,
-                &mut out.details[m - 1],
+                as_out(&mut out.details[m - 1]),
             );
         }
         out.approx

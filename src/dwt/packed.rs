@@ -16,9 +16,10 @@
 //! by value is transformed with no copy. The inverse runs the other way: cA_J is copied to the
 //! chain, each level expands it in place, and the chain ends holding the signal.
 
-use super::kernel::{forward_level, inverse_level};
+use super::kernel::{as_out, forward_level, inverse_level};
 use super::Dwt;
 use crate::error::{check_signal, Result};
+use std::mem::MaybeUninit;
 
 impl Dwt {
     /// Length of the packed buffer: all band lengths summed (n, plus one per odd level input).
@@ -52,7 +53,7 @@ impl Dwt {
         self.check_len("signal", self.length, x.len())?;
         check_signal(x)?;
         self.check_packed(buf, scratch)?;
-        self.forward_packed(Some(x), scratch, buf);
+        self.forward_packed(Some(x), scratch, as_out(buf));
         Ok(())
     }
 
@@ -66,7 +67,7 @@ impl Dwt {
         let n = self.length;
         check_signal(&buf[..n])?;
         scratch[..n].copy_from_slice(&buf[..n]);
-        self.forward_packed(None, scratch, buf);
+        self.forward_packed(None, scratch, as_out(buf));
         Ok(())
     }
 
@@ -101,7 +102,14 @@ impl Dwt {
 
     /// The forward levels: the signal is `x` when given, else `chain[..n]`; `chain` (n values)
     /// ends holding cA_J at its front, `bands` ([`Dwt::packed_len`] values) the packed bands.
-    pub(crate) fn forward_packed(&self, x: Option<&[f64]>, chain: &mut [f64], bands: &mut [f64]) {
+    /// Every value of `bands` is written (the band slots partition it), so it may start
+    /// uninitialised.
+    pub(crate) fn forward_packed(
+        &self,
+        x: Option<&[f64]>,
+        chain: &mut [f64],
+        bands: &mut [MaybeUninit<f64>],
+    ) {
         let (lo, hi) = (self.wavelet.rec_lo(), self.wavelet.rec_hi());
         let offsets = self.packed_offsets();
         for j in 1..=self.level {
@@ -112,7 +120,9 @@ impl Dwt {
             forward_level(src, chain, self.lengths[j - 1], lo, hi, cd);
         }
         let top = self.lengths[self.level];
-        bands[..top].copy_from_slice(&chain[..top]);
+        for (b, &v) in bands[..top].iter_mut().zip(&chain[..top]) {
+            b.write(v);
+        }
     }
 
     /// The inverse levels from the packed `bands`, each detail coefficient w of scale m read

@@ -118,8 +118,10 @@ pub(crate) fn f64_vec_for(
                 let a = v.unchecked_ref::<Float64Array>();
                 let n = a.length() as usize;
                 let mut out = budget(n)?;
-                out.resize(n, 0.0);
-                a.copy_to(&mut out);
+                // Straight into the spare capacity: no pass to zero it first.
+                let filled = a.copy_to_uninit(&mut out.spare_capacity_mut()[..n]).len();
+                // SAFETY: copy_to_uninit initialised the first n values (it returns them).
+                unsafe { out.set_len(filled) };
                 out
             }
             Some(
