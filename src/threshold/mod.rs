@@ -31,6 +31,7 @@
 //! is the normal distribution's 0.75 quantile, so MAD / 0.6745 estimates σ of Gaussian noise.
 
 mod bayes;
+mod median;
 mod sure;
 
 pub use bayes::bayes_threshold;
@@ -275,28 +276,13 @@ pub fn mad(d: &[f64]) -> f64 {
 }
 
 /// [`mad`] using `work` (at least `d.len()` values, overwritten) instead of allocating.
-/// (A radix pre-pass on the top 16 bits, which narrows the selection to the median's bin,
-/// measured 4 ms slower per 2^20-sample denoise in wasm than this plain selection, and was
-/// dropped.)
+/// Exact; long bands take about one pass (see [`median`]). (A radix pre-pass on the top
+/// 16 bits measured 4 ms slower per 2^20-sample denoise in wasm than a plain selection.)
 ///
 /// # Panics
 /// When `work` is shorter than `d`.
 pub fn mad_in(d: &[f64], work: &mut [f64]) -> f64 {
-    if d.is_empty() {
-        return 0.0;
-    }
-    let a = &mut work[..d.len()];
-    for (w, v) in a.iter_mut().zip(d) {
-        *w = v.abs();
-    }
-    let mid = a.len() / 2;
-    let (_, &mut upper, _) = a.select_nth_unstable_by(mid, f64::total_cmp);
-    if a.len() % 2 == 1 {
-        upper
-    } else {
-        let lower = a[..mid].iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        0.5 * (lower + upper)
-    }
+    median::median_abs(d, work)
 }
 
 #[cfg(test)]

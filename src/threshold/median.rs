@@ -1,0 +1,132 @@
+//! The median of magnitudes, median(|d|), exactly, in about one pass over a long band.
+//!
+//! A plain selection (`select_nth_unstable`) touches each value three to four times. For long
+//! bands a deterministic sample first brackets the median: [`SAMPLE`] values at an even
+//! stride give two of their order statistics, [`MARGIN`] ranks either side of the sample's
+//! median. One pass over the band then counts the values below the bracket and copies those
+//! inside it (about 6 % of a band whose sample is representative), and the selection runs on
+//! that copy. When the counts show that the median is not inside the bracket (an
+//! unrepresentative sample: a periodic band whose period divides the stride, say), the plain
+//! selection runs instead. Either way the result is the exact order statistic.
+
+use std::cmp::Ordering;
+
+/// Bands shorter than this use the plain selection.
+const BRACKET_MIN: usize = 1 << 14;
+/// Values in the sample.
+const SAMPLE: usize = 4096;
+/// Half-width of the bracket in sample ranks: 4 standard deviations (√SAMPLE / 2 = 32) of
+/// the rank of the band's median in a random sample.
+const MARGIN: usize = 128;
+
+/// `<` as an order on values that are ≥ 0 and not NaN (|d| of finite coefficients), where it
+/// is the total order: a plain comparison, cheaper than `total_cmp`.
+fn order(x: &f64, y: &f64) -> Ordering {
+    x.partial_cmp(y).unwrap_or(Ordering::Equal)
+}
+
+/// median(|d|), not centred (the mean of the two middle values for an even count); 0 for an
+/// empty band. `work` (at least `d.len()` values) is overwritten.
+///
+/// # Panics
+/// When `work` is shorter than `d`.
+pub(crate) fn median_abs(d: &[f64], work: &mut [f64]) -> f64 {
+    if d.is_empty() {
+        return 0.0;
+    }
+    let work = &mut work[..d.len()];
+    if d.len() >= BRACKET_MIN {
+        if let Some(m) = bracketed(d, work) {
+            return m;
+        }
+    }
+    for (w, v) in work.iter_mut().zip(d) {
+        *w = v.abs();
+    }
+    middle(work, d.len() / 2, d.len() % 2 == 0)
+}
+
+/// The order statistic of rank `r` (0-based) of `a`, or the mean of ranks r − 1 and r when
+/// `pair` (r ≥ 1); `a` is reordered.
+fn middle(a: &mut [f64], r: usize, pair: bool) -> f64 {
+    let (below, &mut upper, _) = a.select_nth_unstable_by(r, order);
+    if !pair {
+        return upper;
+    }
+    let lower = below.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    0.5 * (lower + upper)
+}
+
+/// The median by a sampled bracket, or `None` when the median is not inside it.
+fn bracketed(d: &[f64], work: &mut [f64]) -> Option<f64> {
+    let n = d.len();
+    let mut sample = [0.0f64; SAMPLE];
+    for (i, s) in sample.iter_mut().enumerate() {
+        *s = d[i * n / SAMPLE].abs();
+    }
+    let (lo_rank, hi_rank) = (SAMPLE / 2 - MARGIN, SAMPLE / 2 + MARGIN);
+    let (_, &mut hi, _) = sample.select_nth_unstable_by(hi_rank, order);
+    let (_, &mut lo, _) = sample[..hi_rank].select_nth_unstable_by(lo_rank, order);
+    // One pass, no branches: count the values below lo, copy those in [lo, hi] to the front
+    // of `work` (the write position never passes the read position).
+    let mut below = 0usize;
+    let mut inside = 0usize;
+    for (i, v) in d.iter().enumerate() {
+        let a = v.abs();
+        below += usize::from(a < lo);
+        work[inside.min(i)] = a;
+        inside += usize::from(a >= lo && a <= hi);
+    }
+    let (r, pair) = (n / 2, n % 2 == 0);
+    // Ranks r (and r − 1 for a pair) must fall among the copied values.
+    let first = if pair { r - 1 } else { r };
+    if first < below || r >= below + inside {
+        return None;
+    }
+    Some(middle(&mut work[..inside], r - below, pair))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn by_sorting(d: &[f64]) -> f64 {
+        let mut a: Vec<f64> = d.iter().map(|v| v.abs()).collect();
+        a.sort_by(f64::total_cmp);
+        let n = a.len();
+        if n % 2 == 1 {
+            a[n / 2]
+        } else {
+            0.5 * (a[n / 2 - 1] + a[n / 2])
+        }
+    }
+
+    /// Bands the sample misjudges (so the fallback runs) and bands it brackets, each equal
+    /// to the sorted definition bit for bit; the bracket path is seen to be taken.
+    #[test]
+    fn bracketed_and_fallback_paths_equal_the_sorted_median() {
+        let n = 40_000;
+        // Every sampled position holds 100, every other value is below 1: the bracket sits
+        // far above the median.
+        let mut spiky: Vec<f64> = (0..n).map(|i| (i % 7) as f64 / 7.0).collect();
+        for i in 0..SAMPLE {
+            spiky[i * n / SAMPLE] = 100.0;
+        }
+        let cases: Vec<(Vec<f64>, bool)> = vec![
+            (spiky, false),
+            // Sorted and reversed magnitudes: the strided sample is representative.
+            ((0..n).map(|i| i as f64 * 1e-3).collect(), true),
+            ((0..n).rev().map(|i| -(i as f64)).collect(), true),
+            // One odd length, all equal values (the bracket is a point).
+            (vec![2.5; n + 1], true),
+        ];
+        for (d, representative) in cases {
+            let mut work = vec![f64::NAN; d.len()];
+            assert_eq!(bracketed(&d, &mut work).is_some(), representative);
+            assert_eq!(
+                median_abs(&d, &mut work).to_bits(),
+                by_sorting(&d).to_bits()
+            );
+        }
+    }
+}
