@@ -233,18 +233,12 @@ fn forward_generic<const FMA: bool>(
         }
         let mut b0 = 0;
         while b0 < cnt {
-            let mut a = [0.0f64; BLOCK];
-            let mut d = [0.0f64; BLOCK];
-            for l in 0..pairs {
-                let (h0, h1) = (rec_lo[2 * l], rec_lo[2 * l + 1]);
-                let (g0, g1) = (rec_hi[2 * l], rec_hi[2 * l + 1]);
-                let e = &even[b0 + l..b0 + l + BLOCK];
-                let o = &odd[b0 + l..b0 + l + BLOCK];
-                for k in 0..BLOCK {
-                    a[k] = madd::<FMA>(h1, o[k], madd::<FMA>(h0, e[k], a[k]));
-                    d[k] = madd::<FMA>(g1, o[k], madd::<FMA>(g0, e[k], d[k]));
-                }
-            }
+            let (e, o) = (&even[b0..], &odd[b0..]);
+            let (a, d) = if FMA {
+                forward_block_split(rec_lo, rec_hi, e, o)
+            } else {
+                forward_block::<FMA>(rec_lo, rec_hi, e, o)
+            };
             let m = BLOCK.min(cnt - b0);
             let k = k0 + b0;
             if m == BLOCK {
@@ -259,6 +253,69 @@ fn forward_generic<const FMA: bool>(
         }
         k0 += cnt;
     }
+}
+
+/// One block of forward outputs from its polyphase windows (`even`, `odd` start at the
+/// block's first output): `a[k] = Σ_l h(2l) E[k + l] + h(2l + 1) O[k + l]`, likewise d, each
+/// output one accumulator.
+#[inline(always)]
+fn forward_block<const FMA: bool>(
+    rec_lo: &[f64],
+    rec_hi: &[f64],
+    even: &[f64],
+    odd: &[f64],
+) -> ([f64; BLOCK], [f64; BLOCK]) {
+    let mut a = [0.0f64; BLOCK];
+    let mut d = [0.0f64; BLOCK];
+    for l in 0..rec_lo.len() / 2 {
+        let (h0, h1) = (rec_lo[2 * l], rec_lo[2 * l + 1]);
+        let (g0, g1) = (rec_hi[2 * l], rec_hi[2 * l + 1]);
+        let e = &even[l..l + BLOCK];
+        let o = &odd[l..l + BLOCK];
+        for k in 0..BLOCK {
+            a[k] = madd::<FMA>(h1, o[k], madd::<FMA>(h0, e[k], a[k]));
+            d[k] = madd::<FMA>(g1, o[k], madd::<FMA>(g0, e[k], d[k]));
+        }
+    }
+    (a, d)
+}
+
+/// Sub-blocks of the FMA path: 4 accumulators of this many outputs (8 AVX2 registers).
+const SPLIT: usize = 8;
+
+/// [`forward_block`] for FMA: the even and the odd taps in separate accumulators, added at
+/// the end, so that each accumulator takes one FMA per tap pair instead of two in a chain (the
+/// chain's latency, not the FMA units, bounded the fused form: 10.5–11.5 against 12.1–13.0
+/// ms for a 2^20 denoise). Without FMA (WebAssembly) the fused form measured faster.
+#[inline(always)]
+fn forward_block_split(
+    rec_lo: &[f64],
+    rec_hi: &[f64],
+    even: &[f64],
+    odd: &[f64],
+) -> ([f64; BLOCK], [f64; BLOCK]) {
+    let mut a = [0.0f64; BLOCK];
+    let mut d = [0.0f64; BLOCK];
+    for h in (0..BLOCK).step_by(SPLIT) {
+        let mut acc = [[0.0f64; SPLIT]; 4];
+        for l in 0..rec_lo.len() / 2 {
+            let (h0, h1) = (rec_lo[2 * l], rec_lo[2 * l + 1]);
+            let (g0, g1) = (rec_hi[2 * l], rec_hi[2 * l + 1]);
+            let e = &even[h + l..h + l + SPLIT];
+            let o = &odd[h + l..h + l + SPLIT];
+            for k in 0..SPLIT {
+                acc[0][k] = h0.mul_add(e[k], acc[0][k]);
+                acc[1][k] = h1.mul_add(o[k], acc[1][k]);
+                acc[2][k] = g0.mul_add(e[k], acc[2][k]);
+                acc[3][k] = g1.mul_add(o[k], acc[3][k]);
+            }
+        }
+        for k in 0..SPLIT {
+            a[h + k] = acc[0][k] + acc[1][k];
+            d[h + k] = acc[2][k] + acc[3][k];
+        }
+    }
+    (a, d)
 }
 
 /// One inverse level: cA_j in `chain[..half]` and cD_j in `cd` (half values, each mapped by
