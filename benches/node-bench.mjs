@@ -3,7 +3,7 @@
 // through the npm package in Node (pkg/), and PyWavelets' equivalent pipeline when a Python
 // with PyWavelets is present (.venv from `bash scripts/setup.sh python`). Not a test.
 //
-//   bash scripts/build-pkg.sh && node benches/node-bench.mjs [--no-native] [--no-python] [--json]
+//   bash scripts/build-pkg.sh && node benches/node-bench.mjs [--rounds N] [--no-native] [--no-python] [--json]
 //
 // Columns: best-of-k wall time of one denoise (and of the transform alone: decompose +
 // reconstruct), Msamples/s, the ratio to PyWavelets, the multiply-add rate of the transform
@@ -20,6 +20,10 @@ import os from 'node:os';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 const args = new Set(process.argv.slice(2));
+const argValue = (flag) => {
+  const i = process.argv.indexOf(flag);
+  return i > 0 ? process.argv[i + 1] : undefined;
+};
 const SIZES = [
   [1 << 20, '2^20'],
   [7_200_000, '7.2M'],
@@ -85,45 +89,14 @@ const jsonLines = (out) =>
     .filter((l) => l.startsWith('{'))
     .map((l) => JSON.parse(l));
 
-const rows = [];
-for (const [n, label] of SIZES) {
-  const x = g.synthesize({ length: n, gamma: 1, q: 1, sigmaW2: 1, seed: 1 });
-  const repeat = n <= 2_000_000 ? 7 : 3;
-  g.denoise(x); // warm-up: compiles the hot paths, grows the wasm memory once
-  const row = { n, label, repeat, wasm: {}, native: {}, pywt: {} };
-  row.wasm.denoise = best(() => g.denoise(x), repeat);
-  row.wasm.transform = best(() => g.waverec(g.wavedec(x), { length: n }), repeat);
-  const probe = spawnSync(process.execPath, [fileURLToPath(import.meta.url), '--memory-probe', String(n)], { encoding: 'utf8' });
-  const m = jsonLines(probe.stdout ?? '')[0];
-  if (m) Object.assign(row.wasm, { extraBytes: m.extraBytes, wasmGrowth: m.wasmGrowth });
-  rows.push(row);
-}
-// The wasm transform row goes through wavedec/waverec, which return the bands as JS arrays;
-// its time includes those copies (the denoise path does not make them).
-
-let peak = null;
-if (!args.has('--no-native')) {
-  const sizes = SIZES.map(([n]) => String(n));
-  const r = spawnSync('cargo', ['run', '--release', '--quiet', '--example', 'denoise_throughput', '--', ...sizes, '--peak'], {
-    cwd: root,
-    encoding: 'utf8',
-    stdio: ['ignore', 'pipe', 'inherit'],
-  });
-  if (r.status === 0) {
-    for (const j of jsonLines(r.stdout)) {
-      if (j.peakMaddsPerSecond) peak = j;
-      const row = rows.find((x) => x.n === j.n);
-      if (row) Object.assign(row.native, { denoise: j.seconds, transform: j.transformSeconds });
-    }
-    for (const row of rows) {
-      const mem = spawnSync(`${root}/target/release/examples/denoise_throughput`, ['--memory', String(row.n)], { encoding: 'utf8' });
-      const j = jsonLines(mem.stdout ?? '')[0];
-      if (j) row.native.extraBytes = j.extraBytes;
-    }
-  } else {
-    console.error('node-bench: the native example failed; native figures left out');
-  }
-}
+// The engines take turns: each round times wasm, native and PyWavelets on one size, one
+// after the other, and each figure is the best over all rounds. On a shared machine the
+// speed drifts over seconds; taking turns keeps such a drift from landing on one engine only.
+const rounds = Number(argValue('--rounds') ?? 3);
+const rows = SIZES.map(([n, label]) => ({ n, label, repeat: n <= 2_000_000 ? 7 : 3, wasm: {}, native: {}, pywt: {} }));
+const keepBest = (into, key, v) => {
+  if (v !== undefined && !(into[key] <= v)) into[key] = v;
+};
 
 const PY = `
 import json, math, re, sys, time
@@ -156,25 +129,80 @@ else:
         pipeline(x)
         print(json.dumps({"n": n, "seconds": best(lambda: pipeline(x), rep), "transformSeconds": best(lambda: transform(x), rep), "pywt": pywt.__version__, "numpy": np.__version__}))
 `;
+// The Python with PyWavelets: the project's .venv, else python3.
+let py = null;
 let pyVersions = null;
 if (!args.has('--no-python')) {
-  for (const py of [`${root}/.venv/bin/python`, 'python3']) {
-    if (py.includes('/') && !existsSync(py)) continue;
-    const r = spawnSync(py, ['-c', PY, 'time', ...SIZES.map(([n]) => String(n))], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
-    if (r.status !== 0) continue;
-    for (const j of jsonLines(r.stdout)) {
-      pyVersions = `PyWavelets ${j.pywt}, numpy ${j.numpy}`;
-      const row = rows.find((x) => x.n === j.n);
-      if (row) Object.assign(row.pywt, { denoise: j.seconds, transform: j.transformSeconds });
+  for (const cand of [`${root}/.venv/bin/python`, 'python3']) {
+    if (cand.includes('/') && !existsSync(cand)) continue;
+    if (spawnSync(cand, ['-c', 'import pywt, numpy'], { stdio: 'ignore' }).status === 0) {
+      py = cand;
+      break;
     }
-    for (const row of rows) {
-      const m = spawnSync(py, ['-c', PY, 'memory', String(row.n)], { encoding: 'utf8' });
-      const j = jsonLines(m.stdout ?? '')[0];
-      if (j) row.pywt.extraBytes = j.extraBytes;
-    }
-    break;
   }
-  if (!pyVersions) console.error('node-bench: no Python with PyWavelets (bash scripts/setup.sh python); its rows are left out');
+  if (!py) console.error('node-bench: no Python with PyWavelets (bash scripts/setup.sh python); its rows are left out');
+}
+let native = !args.has('--no-native');
+if (native) {
+  const b = spawnSync('cargo', ['build', '--release', '--quiet', '--example', 'denoise_throughput'], { cwd: root, stdio: ['ignore', 'inherit', 'inherit'] });
+  if (b.status !== 0) {
+    console.error('node-bench: the native example failed to build; native figures left out');
+    native = false;
+  }
+}
+const nativeBin = `${root}/target/release/examples/denoise_throughput`;
+
+const signals = new Map();
+for (let round = 0; round < rounds; round++) {
+  for (const row of rows) {
+    const { n, repeat } = row;
+    if (!signals.has(n)) {
+      signals.set(n, g.synthesize({ length: n, gamma: 1, q: 1, sigmaW2: 1, seed: 1 }));
+      g.denoise(signals.get(n)); // warm-up: compiles the hot paths, grows the wasm memory once
+    }
+    const x = signals.get(n);
+    keepBest(row.wasm, 'denoise', best(() => g.denoise(x), repeat));
+    keepBest(row.wasm, 'transform', best(() => g.waverec(g.wavedec(x), { length: n }), repeat));
+    if (native) {
+      const r = spawnSync(nativeBin, [String(n)], { encoding: 'utf8' });
+      for (const j of jsonLines(r.stdout ?? '')) {
+        keepBest(row.native, 'denoise', j.seconds);
+        keepBest(row.native, 'transform', j.transformSeconds);
+      }
+    }
+    if (py) {
+      const r = spawnSync(py, ['-c', PY, 'time', String(n)], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+      for (const j of jsonLines(r.stdout ?? '')) {
+        pyVersions = `PyWavelets ${j.pywt}, numpy ${j.numpy}`;
+        keepBest(row.pywt, 'denoise', j.seconds);
+        keepBest(row.pywt, 'transform', j.transformSeconds);
+      }
+    }
+  }
+}
+// The wasm transform row goes through wavedec/waverec, which return the bands as JS arrays;
+// its time includes those copies (the denoise path does not make them).
+
+// Memory, each in a fresh process.
+for (const row of rows) {
+  const probe = spawnSync(process.execPath, [fileURLToPath(import.meta.url), '--memory-probe', String(row.n)], { encoding: 'utf8' });
+  const m = jsonLines(probe.stdout ?? '')[0];
+  if (m) Object.assign(row.wasm, { extraBytes: m.extraBytes, wasmGrowth: m.wasmGrowth });
+  if (native) {
+    const mem = spawnSync(nativeBin, ['--memory', String(row.n)], { encoding: 'utf8' });
+    const j = jsonLines(mem.stdout ?? '')[0];
+    if (j) row.native.extraBytes = j.extraBytes;
+  }
+  if (py) {
+    const mem = spawnSync(py, ['-c', PY, 'memory', String(row.n)], { encoding: 'utf8' });
+    const j = jsonLines(mem.stdout ?? '')[0];
+    if (j) row.pywt.extraBytes = j.extraBytes;
+  }
+}
+let peak = null;
+if (native) {
+  const r = spawnSync(nativeBin, ['--peak'], { encoding: 'utf8' });
+  peak = jsonLines(r.stdout ?? '').find((j) => j.peakMaddsPerSecond) ?? null;
 }
 
 const cpu = os.cpus()[0]?.model ?? 'unknown CPU';
@@ -189,7 +217,7 @@ if (args.has('--json')) {
   const ofPeak = (n, s) => (s === undefined || !peak ? '—' : `${((100 * (MADDS_PER_SAMPLE * n)) / s / peak.peakMaddsPerSecond).toFixed(1)} %`);
   const mem = (b, n) => (b === undefined ? '—' : `${(b / 2 ** 20).toFixed(0)} MiB (${(b / (8 * n)).toFixed(2)}×)`);
   console.log(machine);
-  console.log(`denoise = db10, J = 5, fractal rule (PyWavelets: a fixed soft threshold per band), best of 7 (2^20) or 3 (7.2M) runs`);
+  console.log(`denoise = db10, J = 5, fractal rule (PyWavelets: a fixed soft threshold per band), best of ${rounds} rounds × 7 (2^20) or 3 (7.2M) runs, the engines taking turns`);
   if (peak) console.log(`measured peak: ${(peak.peakMaddsPerSecond / 1e9).toFixed(1)} G multiply-adds/s (${peak.peakKind}, one core); the transform is ${MADDS_PER_SAMPLE.toFixed(2)} multiply-adds per sample`);
   console.log('');
   const head = ['size', 'engine', 'denoise ms', 'Msamples/s', 'vs PyWavelets', 'dec+rec ms', 'dec+rec G madd/s', 'of peak', 'memory beyond input'];

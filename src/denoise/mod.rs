@@ -43,7 +43,7 @@ pub use wiener::WienerOptions;
 
 use crate::error::{Error, Result};
 use crate::noise::{fit, FitOptions, Method, ScaleStat};
-use crate::threshold::{mad_in, universal_factor, Rule, ThresholdFn, MAD_TO_SIGMA};
+use crate::threshold::{mad_and_sum_sq_in, universal_factor, Rule, ThresholdFn, MAD_TO_SIGMA};
 use prepared::{prepare, Input, Prepared};
 use serde::Serialize;
 
@@ -284,10 +284,15 @@ fn selected_scales(o: &EstimateOptions) -> Result<Vec<usize>> {
     Ok(v)
 }
 
-/// The classic statistic (R_m over the effective count N(m)) of band m.
-fn classic_stat(m: usize, band: &[f64], count: usize) -> ScaleStat {
-    let s = ScaleStat::from_coeffs(m, band);
-    if count == band.len() {
+/// The classic statistic (R_m over the effective count N(m)) of band m, from its length and
+/// its sum of squares.
+fn classic_stat(m: usize, len: usize, sum_sq: f64, count: usize) -> ScaleStat {
+    let s = ScaleStat {
+        m,
+        count: len,
+        sum_sq,
+    };
+    if count == len {
         s
     } else {
         ScaleStat {
@@ -312,10 +317,13 @@ fn fit_model(p: &mut Prepared, o: &EstimateOptions) -> Result<Estimate> {
     let used = selected_scales(o)?;
     let n = p.n;
     let bands = p.bands.details();
-    let mads: Vec<f64> = bands.iter().map(|d| mad_in(d, &mut p.work)).collect();
-    // One pass over each band: the classic statistic of every scale, m = 1 .. J.
+    // One read of each band: its MAD and the classic statistic, m = 1 .. J.
+    let (mads, sums): (Vec<f64>, Vec<f64>) = bands
+        .iter()
+        .map(|d| mad_and_sum_sq_in(d, &mut p.work))
+        .unzip();
     let all_classic: Vec<ScaleStat> = (1..=o.level)
-        .map(|m| classic_stat(m, bands[m - 1], p.counts[m - 1]))
+        .map(|m| classic_stat(m, bands[m - 1].len(), sums[m - 1], p.counts[m - 1]))
         .collect();
     let classic: Vec<ScaleStat> = used.iter().map(|&m| all_classic[m - 1]).collect();
     let f = if o.robust {

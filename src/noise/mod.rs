@@ -114,7 +114,10 @@ use std::str::FromStr;
 
 pub use em::em_step;
 pub use likelihood::log_likelihood;
+#[cfg(test)]
+pub(crate) use stats::sum_of_squares;
 pub use stats::ScaleStat;
+pub(crate) use stats::SumSq;
 
 /// The largest scale index accepted by [`fit`] and [`em_step`] (a DWT of a signal that fits
 /// in memory has fewer levels).

@@ -38,36 +38,70 @@ impl ScaleStat {
 
 /// Σ x² without intermediate overflow: plain summation when it is safe, otherwise a scaled
 /// one-pass sum (scale = running max |x|).
-fn sum_of_squares(x: &[f64]) -> f64 {
-    // Plain summation is safe when every |x| lies in [2^-500, 2^500] or is 0 and the count
-    // cannot overflow the sum. One pass sums in 8 lanes (which vectorises, and rounds no worse
-    // than one running sum) and checks that range on the way.
-    const BIG: f64 = 3.273_390_607_896_142e150; // 2^500
-    const SMALL: f64 = 3.054_936_363_499_605e-151; // 2^-500
-    const LANES: usize = 8;
-    // Lane-wise sums, maxima and minima of the non-zero |x| (selects, no branches): the loop
-    // vectorises. A NaN makes the sum NaN and is sent to the careful loop below.
-    let mut acc = [0.0f64; LANES];
-    let mut hi = [0.0f64; LANES];
-    let mut lo = [BIG; LANES];
-    let mut lane = |i: usize, v: f64| {
-        let a = v.abs();
-        acc[i] += v * v;
-        hi[i] = if a > hi[i] { a } else { hi[i] };
-        let nz = if a == 0.0 { BIG } else { a };
-        lo[i] = if nz < lo[i] { nz } else { lo[i] };
-    };
-    crate::lanes::for_each_lane::<LANES>(x, &mut lane);
-    let sum: f64 = acc[..LANES / 2]
-        .iter()
-        .zip(&acc[LANES / 2..])
-        .map(|(p, q)| p + q)
-        .sum();
-    let max = hi.iter().copied().fold(0.0, f64::max);
-    let min = lo.iter().copied().fold(BIG, f64::min);
-    if !sum.is_nan() && max <= BIG && min >= SMALL {
-        return sum;
+pub(crate) fn sum_of_squares(x: &[f64]) -> f64 {
+    let mut s = SumSq::new();
+    s.add(x);
+    s.finish(x)
+}
+
+/// Plain summation is safe when every |x| lies in [2^-500, 2^500] or is 0 and the count
+/// cannot overflow the sum.
+const BIG: f64 = 3.273_390_607_896_142e150; // 2^500
+const SMALL: f64 = 3.054_936_363_499_605e-151; // 2^-500
+const LANES: usize = 8;
+
+/// [`sum_of_squares`] fed in pieces: `add` the values in order, then `finish`. Pieces whose
+/// lengths are multiples of 8 give the same bits as one call on the whole.
+pub(crate) struct SumSq {
+    acc: [f64; LANES],
+    hi: [f64; LANES],
+    lo: [f64; LANES],
+}
+
+impl SumSq {
+    pub(crate) fn new() -> Self {
+        SumSq {
+            acc: [0.0; LANES],
+            hi: [0.0; LANES],
+            lo: [BIG; LANES],
+        }
     }
+
+    /// Sums in 8 lanes (which vectorises, and rounds no worse than one running sum) and keeps
+    /// the range of the non-zero |x| on the way (selects, no branches). A NaN makes the sum
+    /// NaN and is sent to the careful loop by `finish`.
+    #[inline]
+    pub(crate) fn add(&mut self, x: &[f64]) {
+        let (acc, hi, lo) = (&mut self.acc, &mut self.hi, &mut self.lo);
+        let lane = |i: usize, v: f64| {
+            let a = v.abs();
+            acc[i] += v * v;
+            hi[i] = if a > hi[i] { a } else { hi[i] };
+            let nz = if a == 0.0 { BIG } else { a };
+            lo[i] = if nz < lo[i] { nz } else { lo[i] };
+        };
+        crate::lanes::for_each_lane::<LANES>(x, lane);
+    }
+
+    /// The sum, `all` being every value added (for the careful loop when the plain sum is not
+    /// safe).
+    pub(crate) fn finish(self, all: &[f64]) -> f64 {
+        let sum: f64 = self.acc[..LANES / 2]
+            .iter()
+            .zip(&self.acc[LANES / 2..])
+            .map(|(p, q)| p + q)
+            .sum();
+        let max = self.hi.iter().copied().fold(0.0, f64::max);
+        let min = self.lo.iter().copied().fold(BIG, f64::min);
+        if !sum.is_nan() && max <= BIG && min >= SMALL {
+            return sum;
+        }
+        careful_sum_of_squares(all)
+    }
+}
+
+/// Σ x² with a running rescaling (as BLAS `nrm2`).
+fn careful_sum_of_squares(x: &[f64]) -> f64 {
     let mut scale = 0.0f64;
     let mut ssq = 1.0f64;
     for &v in x {

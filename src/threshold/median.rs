@@ -9,6 +9,7 @@
 //! unrepresentative sample: a periodic band whose period divides the stride, say), the plain
 //! selection runs instead. Either way the result is the exact order statistic.
 
+use crate::noise::SumSq;
 use std::cmp::Ordering;
 
 /// Bands shorter than this use the plain selection.
@@ -31,14 +32,55 @@ fn order(x: &f64, y: &f64) -> Ordering {
 /// # Panics
 /// When `work` is shorter than `d`.
 pub(crate) fn median_abs(d: &[f64], work: &mut [f64]) -> f64 {
+    run(d, work, None)
+}
+
+/// [`median_abs`] and Σ d² (the bits of [`crate::noise::ScaleStat::from_coeffs`]) with one read
+/// of a long band from memory: it is taken in blocks of [`FUSE`] values, each summed and
+/// then counted for the bracket while it is in the cache.
+///
+/// # Panics
+/// When `work` is shorter than `d`.
+pub(crate) fn median_abs_and_sum_sq(d: &[f64], work: &mut [f64]) -> (f64, f64) {
+    let mut sums = SumSq::new();
+    let median = run(d, work, Some(&mut sums));
+    (median, sums.finish(d))
+}
+
+/// Values per block of the fused pass: a multiple of the sum's 8 lanes (so the sum has the
+/// bits of one unblocked pass), 32 KiB.
+const FUSE: usize = 4096;
+
+/// The median; when `sums` is given every value of `d` is also added to it, in order.
+fn run(d: &[f64], work: &mut [f64], mut sums: Option<&mut SumSq>) -> f64 {
     if d.is_empty() {
         return 0.0;
     }
     let work = &mut work[..d.len()];
     if d.len() >= BRACKET_MIN {
-        if let Some(m) = bracketed(d, work) {
-            return m;
+        let (lo, hi) = bracket(d);
+        // One pass, no branches: count the values below lo, copy those in [lo, hi] to the
+        // front of `work` (the write position never passes the read position).
+        let (mut below, mut inside) = (0usize, 0usize);
+        for (b, block) in d.chunks(FUSE).enumerate() {
+            for (i, v) in (b * FUSE..).zip(block) {
+                let a = v.abs();
+                below += usize::from(a < lo);
+                work[inside.min(i)] = a;
+                inside += usize::from(a >= lo && a <= hi);
+            }
+            if let Some(s) = sums.as_deref_mut() {
+                s.add(block);
+            }
         }
+        let (r, pair) = (d.len() / 2, d.len() % 2 == 0);
+        // Ranks r (and r − 1 for a pair) must fall among the copied values.
+        let first = if pair { r - 1 } else { r };
+        if first >= below && r < below + inside {
+            return middle(&mut work[..inside], r - below, pair);
+        }
+    } else if let Some(s) = sums {
+        s.add(d);
     }
     for (w, v) in work.iter_mut().zip(d) {
         *w = v.abs();
@@ -57,8 +99,8 @@ fn middle(a: &mut [f64], r: usize, pair: bool) -> f64 {
     0.5 * (lower + upper)
 }
 
-/// The median by a sampled bracket, or `None` when the median is not inside it.
-fn bracketed(d: &[f64], work: &mut [f64]) -> Option<f64> {
+/// The bracket [lo, hi] of a long band: two order statistics of its strided sample.
+fn bracket(d: &[f64]) -> (f64, f64) {
     let n = d.len();
     let mut sample = [0.0f64; SAMPLE];
     for (i, s) in sample.iter_mut().enumerate() {
@@ -67,23 +109,7 @@ fn bracketed(d: &[f64], work: &mut [f64]) -> Option<f64> {
     let (lo_rank, hi_rank) = (SAMPLE / 2 - MARGIN, SAMPLE / 2 + MARGIN);
     let (_, &mut hi, _) = sample.select_nth_unstable_by(hi_rank, order);
     let (_, &mut lo, _) = sample[..hi_rank].select_nth_unstable_by(lo_rank, order);
-    // One pass, no branches: count the values below lo, copy those in [lo, hi] to the front
-    // of `work` (the write position never passes the read position).
-    let mut below = 0usize;
-    let mut inside = 0usize;
-    for (i, v) in d.iter().enumerate() {
-        let a = v.abs();
-        below += usize::from(a < lo);
-        work[inside.min(i)] = a;
-        inside += usize::from(a >= lo && a <= hi);
-    }
-    let (r, pair) = (n / 2, n % 2 == 0);
-    // Ranks r (and r − 1 for a pair) must fall among the copied values.
-    let first = if pair { r - 1 } else { r };
-    if first < below || r >= below + inside {
-        return None;
-    }
-    Some(middle(&mut work[..inside], r - below, pair))
+    (lo, hi)
 }
 
 #[cfg(test)]
@@ -122,7 +148,15 @@ mod tests {
         ];
         for (d, representative) in cases {
             let mut work = vec![f64::NAN; d.len()];
-            assert_eq!(bracketed(&d, &mut work).is_some(), representative);
+            let (lo, hi) = bracket(&d);
+            let mut a: Vec<f64> = d.iter().map(|v| v.abs()).collect();
+            a.sort_by(f64::total_cmp);
+            let held =
+                (lo..=hi).contains(&a[d.len() / 2]) && (lo..=hi).contains(&a[(d.len() - 1) / 2]);
+            assert_eq!(held, representative);
+            let (m, sum) = median_abs_and_sum_sq(&d, &mut work);
+            assert_eq!(m.to_bits(), by_sorting(&d).to_bits());
+            assert_eq!(sum.to_bits(), crate::noise::sum_of_squares(&d).to_bits());
             assert_eq!(
                 median_abs(&d, &mut work).to_bits(),
                 by_sorting(&d).to_bits()

@@ -285,6 +285,12 @@ pub fn mad_in(d: &[f64], work: &mut [f64]) -> f64 {
     median::median_abs(d, work)
 }
 
+/// [`mad_in`] and Σ d² (as [`crate::noise::ScaleStat::from_coeffs`], the same bits) with one
+/// read of the band from memory.
+pub(crate) fn mad_and_sum_sq_in(d: &[f64], work: &mut [f64]) -> (f64, f64) {
+    median::median_abs_and_sum_sq(d, work)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
