@@ -236,6 +236,6 @@ if (args.has('--json')) {
   console.log('vs PyWavelets = time / PyWavelets time (below 1: faster). Memory: peak resident set beyond the');
   console.log("input's, one denoise in a fresh process (the returned array included: 1.00× of it is the output).");
   const growth = rows.map((r) => (r.wasm.wasmGrowth === undefined ? null : `${r.label}: ${(r.wasm.wasmGrowth / (8 * r.n)).toFixed(2)}× the input`)).filter(Boolean);
-  if (growth.length) console.log(`wasm memory grown by the call: ${growth.join(', ')} (the copy, reused as the output, + one scratch).`);
+  if (growth.length) console.log(`wasm memory grown by the call: ${growth.join(', ')} (the copy, reused as the output, + the packed bands).`);
   console.log('wasm has no FMA and 2-lane vectors: its ceiling is about 1/4 of the native peak above.');
 }

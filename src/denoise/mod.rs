@@ -410,7 +410,7 @@ pub fn estimate(x: &[f64], o: &EstimateOptions) -> Result<Estimate> {
 }
 
 /// [`estimate`] taking the signal by value: with the periodized DWT its buffer holds the
-/// coefficients, so the only other memory is one scratch buffer of about n values.
+/// approximations, so the only other memory is one buffer of about n values (the bands).
 ///
 /// # Errors
 /// As [`estimate`].
@@ -437,7 +437,7 @@ pub fn denoise(x: &[f64], o: &DenoiseOptions) -> Result<Denoised> {
 }
 
 /// [`denoise`] taking the signal by value: with the periodized DWT its buffer is transformed
-/// in place and returned as [`Denoised::signal`], so the only other memory is one scratch
+/// in place and returned as [`Denoised::signal`], so the only other memory is one
 /// buffer of about n values (the npm package calls this one).
 ///
 /// # Errors

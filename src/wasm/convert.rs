@@ -89,12 +89,11 @@ fn tag(v: &JsValue) -> Option<String> {
 /// When `v` is none of these, when an Array element is not a number, or when it is longer
 /// than [`MAX_SAMPLES`].
 pub(crate) fn f64_vec(v: &JsValue, what: &str) -> WasmResult<Vec<f64>> {
-    f64_vec_for(v, what, 8, 0)
+    f64_vec_for(v, what, 8)
 }
 
 /// [`f64_vec`] for a call that will use `bytes_per_sample` bytes of wasm memory per sample in
-/// all (the copy's 8 included; see [`reserve_heap`]), with room for `spare` more values in the
-/// returned vector's capacity.
+/// all (the copy's 8 included; see [`reserve_heap`]).
 ///
 /// # Errors
 /// As [`f64_vec`] and [`reserve_heap`].
@@ -102,13 +101,12 @@ pub(crate) fn f64_vec_for(
     v: &JsValue,
     what: &str,
     bytes_per_sample: usize,
-    spare: usize,
 ) -> WasmResult<Vec<f64>> {
     let budget = |n: usize| -> WasmResult<Vec<f64>> {
         check_len(n, what)?;
         reserve_heap(n, bytes_per_sample.max(8), what)?;
         let mut out = Vec::new();
-        out.try_reserve_exact(n + spare)
+        out.try_reserve_exact(n)
             .map_err(|_| JsError::new(&format!("{what} has {n} samples: out of WebAssembly memory for its copy (split the log into shorter pieces)")))?;
         Ok(out)
     };

@@ -156,13 +156,10 @@ fn arw_options(
     }
 }
 
-/// Values of spare capacity given to the signal's copy: the packed bands of the periodized DWT
-/// hold up to one more value per level than the signal (see `crate::dwt::Dwt::packed_len`).
-const PACKED_SPARE: usize = 64;
-
 /// Bytes of wasm memory per sample a fit or a denoising with these options allocates at its
 /// peak, the signal's copy included (the returned array lives outside the wasm memory).
-/// The periodized DWT works in place: the copy, one scratch of n values. The other transforms
+/// The periodized DWT: the copy (the transform's chain, then the output) and the packed
+/// bands, n values. The other transforms
 /// hold separate bands: the symmetric DWT about three signal lengths beyond the copy, the SWT
 /// J + 1 bands of n values (2n with the symmetric mode) and its scratch.
 fn heap_per_sample(o: &EstimateOptions) -> usize {
@@ -182,7 +179,7 @@ pub fn estimate_noise(signal: JsValue, opts: JsValue) -> WasmResult<JsValue> {
     let o = options::<EstimateOpts>(opts, "estimateNoise")?;
     let arw = arw_options(o.sample_rate, o.unit.as_deref(), "estimateNoise")?;
     let o = o.into_rust()?;
-    let x = f64_vec_for(&signal, "signal", heap_per_sample(&o), PACKED_SPARE)?;
+    let x = f64_vec_for(&signal, "signal", heap_per_sample(&o))?;
     let e = estimate_owned(x, &o).map_err(js_err)?;
     let out = to_js(&e)?;
     if let Some((fs, unit)) = arw {
@@ -200,12 +197,7 @@ pub fn denoise(signal: JsValue, opts: JsValue) -> WasmResult<Object> {
     let o = o.into_rust()?;
     // The wiener rule holds the transforms of the data and of the pilot at once.
     let stages = if o.rule == Rule::Wiener { 2 } else { 1 };
-    let x = f64_vec_for(
-        &signal,
-        "signal",
-        stages * heap_per_sample(&o.estimate),
-        PACKED_SPARE,
-    )?;
+    let x = f64_vec_for(&signal, "signal", stages * heap_per_sample(&o.estimate))?;
     let d = denoise_owned(x, &o).map_err(js_err)?;
     // Built by hand: serializing the signal through serde would make a JS Array of numbers.
     let obj = Object::new();
