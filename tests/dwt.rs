@@ -120,6 +120,88 @@ fn fast_path_equals_naive_oracle() {
     }
 }
 
+/// Long signals, several chunks of the streaming levels at each of several levels, every
+/// level transformed in place: the packed decomposition, the reconstruction, and the
+/// thresholded reconstruction (mostly zero details, the inverse's skipped blocks) against the
+/// naive formulas.
+#[test]
+fn streaming_levels_equal_the_naive_oracle_on_long_signals() {
+    for name in ["db10", "sym8", "db20"] {
+        let w = Wavelet::new(name).unwrap();
+        for n in [1031usize, 2085, 4099, 6000] {
+            let x = lcg_signal(n, 3 * n as u64 + 1);
+            for level in [1, 3, 5] {
+                let plan = Dwt::new(&w, n, level).unwrap();
+                let (a, d) = naive_dwt::wavedec(&x, w.dec_lo(), w.dec_hi(), level);
+                let mut buf = vec![f64::NAN; plan.packed_len()];
+                buf[..n].copy_from_slice(&x);
+                let mut scratch = vec![f64::NAN; plan.packed_scratch_len()];
+                plan.decompose_packed_in_place(&mut buf, &mut scratch)
+                    .unwrap();
+                let offsets = plan.packed_offsets();
+                assert!(
+                    max_abs_diff(&buf[..offsets[1]], &a) <= 1e-13,
+                    "{name} n={n} J={level}"
+                );
+                for m in 1..=level {
+                    let band = &buf[offsets[m]..offsets[m + 1]];
+                    assert!(
+                        max_abs_diff(band, &d[m - 1]) <= 1e-13,
+                        "{name} n={n} J={level} m={m}"
+                    );
+                }
+                // Keep about one detail coefficient in 50 (hard threshold at the 98th
+                // percentile of |d| per band), as the denoiser's thresholds do.
+                let cut: Vec<f64> = d
+                    .iter()
+                    .map(|b| {
+                        let mut s: Vec<f64> = b.iter().map(|v| v.abs()).collect();
+                        s.sort_by(f64::total_cmp);
+                        // Halfway between two order statistics, so that rounding cannot
+                        // move a coefficient across it.
+                        let i = (s.len() * 98 / 100).min(s.len() - 2);
+                        0.5 * (s[i] + s[i + 1])
+                    })
+                    .collect();
+                let kept: Vec<Vec<f64>> = d
+                    .iter()
+                    .zip(&cut)
+                    .map(|(b, &t)| {
+                        b.iter()
+                            .map(|&v| if v.abs() > t { v } else { 0.0 })
+                            .collect()
+                    })
+                    .collect();
+                let want = naive_dwt::waverec(&a, &kept, w.dec_lo(), w.dec_hi(), n);
+                let mut y = buf.clone();
+                plan.reconstruct_packed_in_place_mapped(&mut y, &mut scratch, |m, v| {
+                    if v.abs() > cut[m - 1] {
+                        v
+                    } else {
+                        0.0
+                    }
+                })
+                .unwrap();
+                assert!(
+                    max_abs_diff(&y[..n], &want) <= 1e-12,
+                    "{name} n={n} J={level} sparse"
+                );
+                plan.reconstruct_packed_in_place(&mut buf, &mut scratch)
+                    .unwrap();
+                let full = naive_dwt::waverec(&a, &d, w.dec_lo(), w.dec_hi(), n);
+                assert!(
+                    max_abs_diff(&buf[..n], &full) <= 1e-12,
+                    "{name} n={n} J={level}"
+                );
+                assert!(
+                    max_abs_diff(&buf[..n], &x) <= 1e-11,
+                    "{name} n={n} J={level}"
+                );
+            }
+        }
+    }
+}
+
 /// max_s |Σ_i h_i h_(i+2s) − δ_s|: how far a filter is from orthonormal. PyWavelets' own
 /// symlet tables miss by up to 1.4e-11 (sym20), which bounds any periodized reconstruction.
 fn orthonormality_defect(h: &[f64]) -> f64 {
