@@ -23,9 +23,9 @@
 //!
 //! is, for each tap pair l, a multiply-add over consecutive k: the inner loops run over
 //! blocks of consecutive outputs held in registers and vectorise. The inverse is the same
-//! in gather form over the output phases (see [`inverse_level`]). On x86-64 a copy compiled for AVX2 + FMA is chosen
-//! at run time when the processor has them; elsewhere (and in WebAssembly, where `simd128`
-//! gives f64x2) the portable copy runs.
+//! in gather form over the output phases (see [`inverse_level`]). On x86-64 a copy compiled
+//! for AVX2 + FMA is chosen at run time when the processor has them; elsewhere (and in
+//! WebAssembly, where `simd128` gives f64x2) the portable copy runs.
 //!
 //! # Streaming, in place, one chunk at a time
 //! A level runs over chunks of [`CHUNK`] outputs. Each chunk first copies the input window it
@@ -56,6 +56,8 @@ use std::mem::MaybeUninit;
 const BLOCK: usize = 16;
 #[cfg(target_arch = "wasm32")]
 const BLOCK: usize = 32;
+/// Outputs per register block of the inverse. In WebAssembly 16 measured faster than 32 or
+/// 8 once most blocks run the approximation taps only (22.4 against 23.6 and 23.1 ms).
 #[cfg(target_arch = "wasm32")]
 const IBLOCK: usize = 16;
 #[cfg(not(target_arch = "wasm32"))]
