@@ -114,18 +114,8 @@ fn bracket(d: &[f64]) -> (f64, f64) {
 
 #[cfg(test)]
 mod tests {
+    use super::super::tests::mad_by_sorting as by_sorting;
     use super::*;
-
-    fn by_sorting(d: &[f64]) -> f64 {
-        let mut a: Vec<f64> = d.iter().map(|v| v.abs()).collect();
-        a.sort_by(f64::total_cmp);
-        let n = a.len();
-        if n % 2 == 1 {
-            a[n / 2]
-        } else {
-            0.5 * (a[n / 2 - 1] + a[n / 2])
-        }
-    }
 
     /// Bands the sample misjudges (so the fallback runs) and bands it brackets, each equal
     /// to the sorted definition bit for bit; the bracket path is seen to be taken.

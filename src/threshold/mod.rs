@@ -296,7 +296,7 @@ mod tests {
     use super::*;
 
     /// The median of |d| by sorting, the definition.
-    fn mad_by_sorting(d: &[f64]) -> f64 {
+    pub(super) fn mad_by_sorting(d: &[f64]) -> f64 {
         let mut a: Vec<f64> = d.iter().map(|v| v.abs()).collect();
         a.sort_by(f64::total_cmp);
         let n = a.len();
