@@ -1,6 +1,6 @@
 //! The packed, in-place form of the periodized DWT: every band in one buffer, in PyWavelets'
 //! `wavedec` order `[cA_J, cD_J, cD_(J−1), ..., cD_1]` (`pywt.coeffs_to_array` of a 1-D
-//! decomposition), with one level's polyphase buffer (about n values) as the only scratch.
+//! decomposition), with one chain buffer of n values as the only scratch.
 //!
 //! # Layout
 //! Band boundaries are [`Dwt::packed_offsets`]: `offsets[0] = 0` (cA_J starts),
