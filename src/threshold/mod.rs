@@ -276,8 +276,9 @@ pub fn mad(d: &[f64]) -> f64 {
 }
 
 /// [`mad`] using `work` (at least `d.len()` values, overwritten) instead of allocating.
-/// Exact; long bands take about one pass (a sampled bracket, then a selection on the few values inside it). (A radix pre-pass on the top
-/// 16 bits measured 4 ms slower per 2^20-sample denoise in wasm than a plain selection.)
+/// Exact; long bands take about one pass (a sampled bracket, then a selection on the few
+/// values inside it). (A radix pre-pass on the top 16 bits measured 4 ms slower per
+/// 2^20-sample denoise in wasm than a plain selection.)
 ///
 /// # Panics
 /// When `work` is shorter than `d`.
