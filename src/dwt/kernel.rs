@@ -90,7 +90,9 @@ pub(crate) fn as_out(s: &mut [f64]) -> &mut [MaybeUninit<f64>] {
 }
 
 /// Wrapped index `(u + s) mod ne` with `s = 1 − taps/2`, without a division in the common
-/// case (the loops run more than once only when the filter is longer than the signal).
+/// case (the loops run more than once only when the filter is longer than the signal). The
+/// period `ne` is a level's extended length (the forward's input, the inverse's output) or,
+/// for the inverse's bands, half of it.
 #[inline]
 fn wrap(u: usize, taps: usize, ne: usize) -> usize {
     let mut t = u as isize - (taps / 2 - 1) as isize;
@@ -405,7 +407,7 @@ fn inverse_generic<const FMA: bool, F: Fn(f64) -> f64>(
             }
         } else {
             for i in 0..width {
-                let t = (u0 + i + half * pairs - s0) % half;
+                let t = wrap(u0 + i, taps, half);
                 a_win[i] = if u0 + i < s0 && t >= tail_start {
                     tail[t - tail_start]
                 } else {
@@ -463,7 +465,7 @@ fn inverse_generic<const FMA: bool, F: Fn(f64) -> f64>(
             } else {
                 for k in 0..m {
                     for (v, val) in [(2 * (u + k), e[k]), (2 * (u + k) + 1, o[k])] {
-                        let t = (v + ne - s0 % ne) % ne;
+                        let t = wrap(v, taps, ne);
                         if t < len {
                             chain[t] = val;
                         }
