@@ -16,11 +16,11 @@
 // and two Allan deviations per axis), drawing the three plots, their total (the click on Run
 // is made at once and its latency is not counted), and the longest main-thread frame gap
 // seen from file chosen to plots drawn (a frozen page would show a long gap).
-import { createWriteStream, existsSync, mkdirSync, statSync } from 'node:fs';
+import { existsSync, mkdirSync, statSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
-import { once } from 'node:events';
 import { serve, launch, nodeApi, root } from '../tests/e2e/helpers.mjs';
+import { writeSyntheticLog } from './synthetic-log.mjs';
 
 const loadOnly = process.argv.includes('--load-only');
 const sizes = process.argv.slice(2).map(Number).filter((n) => n > 0);
@@ -31,24 +31,7 @@ mkdirSync(dir, { recursive: true });
 async function synthLog(rows) {
   const path = join(dir, `synthetic-3axis-100hz-${rows}.csv`);
   if (existsSync(path)) return path;
-  const gw = await nodeApi();
-  const axes = [
-    gw.synthesize({ length: rows, gamma: 1.0, q: 1e-4, sigmaW2: 2.5e-3, bias: 0.1, seed: 1 }),
-    gw.synthesize({ length: rows, gamma: 0.6, q: 5e-4, sigmaW2: 1.0e-3, bias: -0.2, seed: 2 }),
-    gw.synthesize({ length: rows, gamma: 1.4, q: 5e-5, sigmaW2: 4.0e-3, bias: 0.05, seed: 3 }),
-  ];
-  const out = createWriteStream(path);
-  out.write('time_s,gyro_x_dps,gyro_y_dps,gyro_z_dps\n');
-  const CH = 20000;
-  for (let i0 = 0; i0 < rows; i0 += CH) {
-    let s = '';
-    for (let i = i0; i < Math.min(rows, i0 + CH); i++) {
-      s += `${(i / 100).toFixed(2)},${axes[0][i].toFixed(6)},${axes[1][i].toFixed(6)},${axes[2][i].toFixed(6)}\n`;
-    }
-    if (!out.write(s)) await once(out, 'drain');
-  }
-  out.end();
-  await once(out, 'finish');
+  await writeSyntheticLog(await nodeApi(), path, rows);
   return path;
 }
 

@@ -10,12 +10,12 @@
 //
 //   node benches/csv-bench.mjs [MB] [RUNS]     (default 100 MB, 5 runs; needs pkg/: make pkg)
 //   GYROWAVE_PKG=DIR                           another package build
-import { createWriteStream, existsSync, mkdirSync, readFileSync, statSync } from 'node:fs';
-import { once } from 'node:events';
+import { existsSync, mkdirSync, readFileSync, statSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve, dirname } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { spawnSync } from 'node:child_process';
+import { BYTES_PER_ROW, writeSyntheticLog } from './synthetic-log.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const pkg = resolve(process.env.GYROWAVE_PKG || join(root, 'pkg'));
@@ -32,33 +32,9 @@ const dir = join(tmpdir(), 'gyrowave-bench');
 mkdirSync(dir, { recursive: true });
 const file = join(dir, `csv-bench-${mb}MB.csv`);
 
-async function writeLog(path, bytes) {
-  const perRow = 36; // "12345.67,0.123456,-0.012345,0.054321\n" on average
-  const rows = Math.ceil(bytes / perRow);
-  const axes = [
-    gw.synthesize({ length: rows, gamma: 1.0, q: 1e-4, sigmaW2: 2.5e-3, bias: 0.1, seed: 1 }),
-    gw.synthesize({ length: rows, gamma: 0.6, q: 5e-4, sigmaW2: 1.0e-3, bias: -0.2, seed: 2 }),
-    gw.synthesize({ length: rows, gamma: 1.4, q: 5e-5, sigmaW2: 4.0e-3, bias: 0.05, seed: 3 }),
-  ];
-  const out = createWriteStream(path);
-  out.write('time_s,gyro_x_dps,gyro_y_dps,gyro_z_dps\n');
-  let written = 0;
-  const CH = 20000;
-  for (let i0 = 0; i0 < rows && written < bytes; i0 += CH) {
-    let s = '';
-    for (let i = i0; i < Math.min(rows, i0 + CH); i++) {
-      s += `${(i / 100).toFixed(2)},${axes[0][i].toFixed(6)},${axes[1][i].toFixed(6)},${axes[2][i].toFixed(6)}\n`;
-    }
-    written += s.length;
-    if (!out.write(s)) await once(out, 'drain');
-  }
-  out.end();
-  await once(out, 'finish');
-}
-
 if (!existsSync(file) || statSync(file).size < mb * 1e6 * 0.99) {
   process.stderr.write(`writing ${file} …\n`);
-  await writeLog(file, mb * 1e6);
+  await writeSyntheticLog(gw, file, Math.ceil((mb * 1e6) / BYTES_PER_ROW), mb * 1e6);
 }
 const size = statSync(file).size;
 
