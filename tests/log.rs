@@ -841,7 +841,7 @@ fn rewriting_writes_new_values_in_the_dialect() {
     let out = rewrite_columns(&original, &log, &[(1, &doubled)]).unwrap();
     assert_eq!(
         String::from_utf8(out).unwrap(),
-        "time_ms;gx;gy\n0;3;-2,25\n10;3,5;-2,5\n20;0,25;3\n30;-1;0\n"
+        "time_ms;gx;gy\n0;3,0;-2,25\n10;3,5;-2,5\n20;0,25;3\n30;-1,0;0\n"
     );
 
     let original = fixture("quoted.csv");
@@ -849,8 +849,8 @@ fn rewriting_writes_new_values_in_the_dialect() {
     let out = rewrite_columns(&original, &log, &[(1, &[7.0, 1e-7, -0.0])]).unwrap();
     assert_eq!(
         String::from_utf8(out).unwrap(),
-        "\"time\",\"rate, deg/s\",\"note\"\n\"0.0\",\"7\",\"start, ok\"\n\"0.1\", \"1e-7\" ,\"say \
-         \"\"hi\"\"\"\n0.2,-0,plain\n"
+        "\"time\",\"rate, deg/s\",\"note\"\n\"0.0\",\"7.0\",\"start, ok\"\n\"0.1\", \"1.0e-7\" ,\"say \
+         \"\"hi\"\"\"\n0.2,-0.0,plain\n"
     );
 
     let original = fixture("crlf_bom.csv");
@@ -1111,10 +1111,54 @@ proptest! {
                 .map(|(&c, v)| (c, &v[..]))
                 .collect();
             let out = rewrite_columns(&text, &log, &repl).unwrap();
-            let again = read_log(&out, &opts).unwrap();
+            // Detection on text like this can decide differently once the numbers are written
+            // in their shortest form (`0,` becomes `0,0`, which a whitespace-delimited file's
+            // sniffer may take as two comma-separated fields): the log's pinned options read
+            // the rewritten file as the original was read.
+            let again = read_log(&out, &log.pinned_options()).unwrap();
             prop_assert_eq!(&again.rates, &log.rates);
             prop_assert_eq!(&again.time, &log.time);
         }
+    }
+}
+
+#[test]
+fn pinned_options_read_a_rewritten_file_as_the_original_was_read() {
+    // Texts on which the shortest-form numbers change what detection decides (found by the
+    // property above): a decimal comma with nothing after it in a whitespace-delimited file,
+    // a stray quote, a cut-off last line.
+    for text in [&b"0,\t.\r,1 ."[..], b".0\" 1,\r0;", b"0\t0\n0;\t0.\n,0"] {
+        let log = read_log(text, &ReadOptions::default()).unwrap();
+        let repl: Vec<(usize, &[f64])> = log
+            .rate_columns
+            .iter()
+            .zip(&log.rates)
+            .map(|(&c, v)| (c, &v[..]))
+            .collect();
+        let out = rewrite_columns(text, &log, &repl).unwrap();
+        let again = read_log(&out, &log.pinned_options()).unwrap();
+        assert_eq!(
+            again.rates,
+            log.rates,
+            "{:?}",
+            String::from_utf8_lossy(text)
+        );
+        assert_eq!(again.time, log.time);
+        assert_eq!(again.rate_columns, log.rate_columns);
+    }
+    // On a plain log the pinned options read what detection reads.
+    for name in [
+        "semicolon_decimal_comma.csv",
+        "quoted.csv",
+        "crlf_bom.csv",
+        "status_column.csv",
+    ] {
+        let log = read(name);
+        let again = read_log(&fixture(name), &log.pinned_options()).unwrap();
+        assert_eq!(again.rates, log.rates, "{name}");
+        assert_eq!(again.time, log.time, "{name}");
+        assert_eq!(again.header, log.header, "{name}");
+        assert_eq!(again.dialect, log.dialect, "{name}");
     }
 }
 
@@ -1240,6 +1284,33 @@ proptest! {
     }
 }
 
+/// Found by `arbitrary_text_never_panics_and_is_chunk_independent` in CI: the only cell with a
+/// dot was `0.`, rewritten as `0`, and with the dot gone the cut-off last line `,0` made the
+/// new file read with a decimal comma. Rewritten cells keep their decimal separator.
+#[test]
+fn rewriting_keeps_the_decimal_separator_the_sniffer_decided_on() {
+    let text = b"0\t0\n0;\t0.\n,0";
+    let log = read_log(text, &ReadOptions::default()).unwrap();
+    assert!(!log.dialect.decimal_comma);
+    assert_eq!(log.rate_columns, vec![1]);
+    let out = rewrite_columns(text, &log, &[(1, &log.rates[0])]).unwrap();
+    assert_eq!(out, b"0\t0\n0;\t0.0\n,0");
+    let again = read_log(&out, &ReadOptions::default()).unwrap();
+    assert_eq!(again, log);
+
+    // Both separators, integers and exponents; a cell without a separator stays without.
+    let text = b"time;gx;gy\n0;1,000;2\n1;1,5;3\n";
+    let log = read_log(text, &ReadOptions::default()).unwrap();
+    let out = rewrite_columns(text, &log, &[(1, &[2.0, 1e-7][..]), (2, &[4.0, 5.0][..])]).unwrap();
+    assert_eq!(out, b"time;gx;gy\n0;2,0;4\n1;1,0e-7;5\n");
+    let text = b"time,gx\n0,1.000\n1,\"1.5\"\n";
+    let log = read_log(text, &ReadOptions::default()).unwrap();
+    let out = rewrite_columns(text, &log, &[(1, &[-3.0, 2e22][..])]).unwrap();
+    assert_eq!(out, b"time,gx\n0,-3.0\n1,\"2.0e22\"\n");
+    let again = read_log(&out, &ReadOptions::default()).unwrap();
+    assert_eq!(again.rates, vec![vec![-3.0, 2e22]]);
+}
+
 #[test]
 fn excel_sep_directive() {
     let text = b"sep=;\ntime;gx\n0;1,5\n1;2\n";
@@ -1248,7 +1319,7 @@ fn excel_sep_directive() {
     assert_eq!(log.dialect.header_line, Some(2));
     assert_eq!(log.rates, vec![vec![1.5, 2.0]]);
     let out = rewrite_columns(text, &log, &[(1, &[3.0, 4.5])]).unwrap();
-    assert_eq!(out, b"sep=;\ntime;gx\n0;3\n1;4,5\n");
+    assert_eq!(out, b"sep=;\ntime;gx\n0;3,0\n1;4,5\n");
 }
 
 /// A random decimal text that `str::parse` reads as a finite f64: the shapes logs hold

@@ -310,6 +310,27 @@ impl Log {
         Some(&self.rates[k])
     }
 
+    /// Options that read a file of this layout the way this log was read, with nothing left
+    /// to detection except a header in a comment line: its delimiter, decimal separator,
+    /// header, time column and rate columns (by index). Re-reading a rewritten file
+    /// ([`rewrite_columns`](super::rewrite_columns)) with them gives the new values whatever
+    /// the new numbers' text would make the detection decide.
+    pub fn pinned_options(&self) -> ReadOptions {
+        ReadOptions {
+            delimiter: Some(self.dialect.delimiter),
+            has_header: (!self.dialect.header_in_comment).then_some(self.dialect.has_header),
+            time_column: self.time_column.map(ColumnRef::Index),
+            no_time_column: self.time_column.is_none(),
+            columns: self
+                .rate_columns
+                .iter()
+                .copied()
+                .map(ColumnRef::Index)
+                .collect(),
+            decimal_comma: Some(self.dialect.decimal_comma),
+        }
+    }
+
     /// Sampling of the time column in seconds (values × `time_scale`), `None` without one.
     ///
     /// # Errors

@@ -48,6 +48,10 @@ impl LineWriter<'_> {
             out.extend_from_slice(&body[last..span.start]);
             let at = out.len();
             write_number(out, self.repl[j].1[self.row], self.decimal_comma);
+            let sep = if self.decimal_comma { b',' } else { b'.' };
+            if body[span.start..span.end].contains(&sep) {
+                keep_separator(out, at, sep);
+            }
             if !span.quoted && self.decimal_comma && self.delimiter == Delimiter::Comma {
                 // "1,5" must be quoted in a comma-separated file.
                 if out[at..].contains(&b',') {
@@ -77,6 +81,21 @@ impl LineWriter<'_> {
     }
 }
 
+/// Gives the number written at `out[at..]` a decimal separator when it has none (`2` →
+/// `2.0`, `1e-7` → `1.0e-7`), for a cell whose original had one. The sniffer decides the
+/// decimal separator from the cells that hold one, so a rewrite that drops them all could make
+/// the new file read with the other separator.
+fn keep_separator(out: &mut Vec<u8>, at: usize, sep: u8) {
+    if out[at..].contains(&sep) {
+        return;
+    }
+    let end = out[at..]
+        .iter()
+        .position(|&b| b == b'e')
+        .map_or(out.len(), |e| at + e);
+    out.splice(end..end, [sep, b'0']);
+}
+
 /// Incremental form of [`rewrite_columns`]: push the original in chunks (any boundaries), get
 /// the rewritten bytes appended to `out` as lines complete.
 ///
@@ -90,7 +109,7 @@ impl LineWriter<'_> {
 ///     w.push(chunk, &mut out).unwrap();
 /// }
 /// w.finish(&mut out).unwrap();
-/// assert_eq!(out, b"time,gx,note\n0,0.5,a\n1,-1,b\n");
+/// assert_eq!(out, b"time,gx,note\n0,0.5,a\n1,-1.0,b\n");
 /// ```
 #[derive(Debug)]
 pub struct LogRewriter<'a> {
@@ -192,7 +211,8 @@ impl<'a> LogRewriter<'a> {
 ///
 /// The new numbers are the shortest text that reads back as the same `f64` (see
 /// [`format_number`](super::format_number)), with a decimal comma when the log uses one (quoted
-/// when the delimiter is also a comma). Everything else is passed through byte for byte: BOM,
+/// when the delimiter is also a comma). A number whose cell held a decimal separator keeps one
+/// (`1.000` becomes `2.0`, not `2`), so the new file's separator is detected as the old one's. Everything else is passed through byte for byte: BOM,
 /// comments, blank lines, the header, line endings, the other columns (including text ones),
 /// the spaces and quotes around the replaced numbers, and a dropped incomplete last line.
 ///
