@@ -23,9 +23,11 @@
 //!
 //! is, for each tap pair l, a multiply-add over consecutive k: the inner loops run over
 //! blocks of consecutive outputs held in registers and vectorise. The inverse is the same
-//! in gather form over the output phases (see [`inverse_level`]). On x86-64 a copy compiled
-//! for AVX2 + FMA is chosen at run time when the processor has them; elsewhere (and in
-//! WebAssembly, where `simd128` gives f64x2) the portable copy runs.
+//! in gather form over the output phases (see [`inverse_level`]). The blocks themselves are
+//! in [`block_portable`](super::block_portable), which LLVM vectorises; on x86-64 a copy of
+//! the levels compiled for AVX2 + FMA is chosen at run time when the processor has them. The
+//! WebAssembly build with `simd128` uses [`block_simd128`](super::block_simd128) instead:
+//! f64x2 intrinsics with the accumulators in registers, the same operations in the same order.
 //!
 //! # Streaming, in place, one chunk at a time
 //! A level runs over chunks of [`CHUNK`] outputs. Each chunk first copies the input window it
@@ -48,10 +50,15 @@
 
 use std::mem::MaybeUninit;
 
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+use super::block_portable as blocks;
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+use super::block_simd128 as blocks;
+
 /// Outputs per register block: two accumulator blocks (a and d, or e and o). 16 values are
-/// 4 + 4 AVX2 registers natively. In WebAssembly (f64x2) longer blocks measured faster in
-/// Node, whatever the spills: 8 → 16 → 32 outputs gave 38 → 30.5 → 27.5 ms for a 2^20
-/// denoise (64: no better).
+/// 4 + 4 AVX2 registers natively. In WebAssembly a block of 32 runs as 4 sub-blocks of 8
+/// (`block_simd128`); with the autovectorised portable blocks 8 → 16 → 32 outputs gave
+/// 38 → 30.5 → 27.5 ms for a 2^20 denoise in Node (64: no better).
 #[cfg(not(target_arch = "wasm32"))]
 const BLOCK: usize = 16;
 #[cfg(target_arch = "wasm32")]
@@ -104,15 +111,6 @@ fn wrap(u: usize, taps: usize, ne: usize) -> usize {
         t -= ne;
     }
     t as usize
-}
-
-#[inline(always)]
-fn madd<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
-    if FMA {
-        a.mul_add(b, c)
-    } else {
-        a * b + c
-    }
 }
 
 /// Whether the AVX2 + FMA copies of the levels run on this processor.
@@ -238,11 +236,7 @@ fn forward_generic<const FMA: bool>(
         let mut b0 = 0;
         while b0 < cnt {
             let (e, o) = (&even[b0..], &odd[b0..]);
-            let (a, d) = if FMA {
-                forward_block_split(rec_lo, rec_hi, e, o)
-            } else {
-                forward_block::<FMA>(rec_lo, rec_hi, e, o)
-            };
+            let (a, d) = blocks::forward_block::<FMA, BLOCK>(rec_lo, rec_hi, e, o);
             let m = BLOCK.min(cnt - b0);
             let k = k0 + b0;
             if m == BLOCK {
@@ -257,69 +251,6 @@ fn forward_generic<const FMA: bool>(
         }
         k0 += cnt;
     }
-}
-
-/// One block of forward outputs from its polyphase windows (`even`, `odd` start at the
-/// block's first output): `a[k] = Σ_l h(2l) E[k + l] + h(2l + 1) O[k + l]`, likewise d, each
-/// output one accumulator.
-#[inline(always)]
-fn forward_block<const FMA: bool>(
-    rec_lo: &[f64],
-    rec_hi: &[f64],
-    even: &[f64],
-    odd: &[f64],
-) -> ([f64; BLOCK], [f64; BLOCK]) {
-    let mut a = [0.0f64; BLOCK];
-    let mut d = [0.0f64; BLOCK];
-    for l in 0..rec_lo.len() / 2 {
-        let (h0, h1) = (rec_lo[2 * l], rec_lo[2 * l + 1]);
-        let (g0, g1) = (rec_hi[2 * l], rec_hi[2 * l + 1]);
-        let e = &even[l..l + BLOCK];
-        let o = &odd[l..l + BLOCK];
-        for k in 0..BLOCK {
-            a[k] = madd::<FMA>(h1, o[k], madd::<FMA>(h0, e[k], a[k]));
-            d[k] = madd::<FMA>(g1, o[k], madd::<FMA>(g0, e[k], d[k]));
-        }
-    }
-    (a, d)
-}
-
-/// Sub-blocks of the FMA path: 4 accumulators of this many outputs (8 AVX2 registers).
-const SPLIT: usize = 8;
-
-/// [`forward_block`] for FMA: the even and the odd taps in separate accumulators, added at
-/// the end, so that each accumulator takes one FMA per tap pair instead of two in a chain (the
-/// chain's latency, not the FMA units, bounded the fused form: 10.5–11.5 against 12.1–13.0
-/// ms for a 2^20 denoise). Without FMA (WebAssembly) the fused form measured faster.
-#[inline(always)]
-fn forward_block_split(
-    rec_lo: &[f64],
-    rec_hi: &[f64],
-    even: &[f64],
-    odd: &[f64],
-) -> ([f64; BLOCK], [f64; BLOCK]) {
-    let mut a = [0.0f64; BLOCK];
-    let mut d = [0.0f64; BLOCK];
-    for h in (0..BLOCK).step_by(SPLIT) {
-        let mut acc = [[0.0f64; SPLIT]; 4];
-        for l in 0..rec_lo.len() / 2 {
-            let (h0, h1) = (rec_lo[2 * l], rec_lo[2 * l + 1]);
-            let (g0, g1) = (rec_hi[2 * l], rec_hi[2 * l + 1]);
-            let e = &even[h + l..h + l + SPLIT];
-            let o = &odd[h + l..h + l + SPLIT];
-            for k in 0..SPLIT {
-                acc[0][k] = h0.mul_add(e[k], acc[0][k]);
-                acc[1][k] = h1.mul_add(o[k], acc[1][k]);
-                acc[2][k] = g0.mul_add(e[k], acc[2][k]);
-                acc[3][k] = g1.mul_add(o[k], acc[3][k]);
-            }
-        }
-        for k in 0..SPLIT {
-            a[h + k] = acc[0][k] + acc[1][k];
-            d[h + k] = acc[2][k] + acc[3][k];
-        }
-    }
-    (a, d)
 }
 
 /// One inverse level: cA_j in `chain[..half]` and cD_j in `cd` (half values, each mapped by
@@ -421,32 +352,13 @@ fn inverse_generic<const FMA: bool, F: Fn(f64) -> f64>(
         }
         let mut b0 = 0;
         while b0 < cnt {
-            let mut e = [0.0f64; IBLOCK];
-            let mut o = [0.0f64; IBLOCK];
             let window_end = (b0 + IBLOCK + s0).min(width);
-            if nonzero[b0 / IBLOCK..window_end.div_ceil(IBLOCK)].contains(&true) {
-                for l in 0..pairs {
-                    let start = b0 + s0 - l;
-                    let av = &a_win[start..start + IBLOCK];
-                    let dv = &d_win[start..start + IBLOCK];
-                    let (h0, h1) = (rec_lo[2 * l], rec_lo[2 * l + 1]);
-                    let (g0, g1) = (rec_hi[2 * l], rec_hi[2 * l + 1]);
-                    for k in 0..IBLOCK {
-                        e[k] = madd::<FMA>(g0, dv[k], madd::<FMA>(h0, av[k], e[k]));
-                        o[k] = madd::<FMA>(g1, dv[k], madd::<FMA>(h1, av[k], o[k]));
-                    }
-                }
+            let dense = nonzero[b0 / IBLOCK..window_end.div_ceil(IBLOCK)].contains(&true);
+            let (e, o) = if dense {
+                blocks::inverse_block::<FMA, IBLOCK>(rec_lo, rec_hi, &a_win, &d_win, b0 + s0)
             } else {
-                for l in 0..pairs {
-                    let start = b0 + s0 - l;
-                    let av = &a_win[start..start + IBLOCK];
-                    let (h0, h1) = (rec_lo[2 * l], rec_lo[2 * l + 1]);
-                    for k in 0..IBLOCK {
-                        e[k] = madd::<FMA>(h0, av[k], e[k]);
-                        o[k] = madd::<FMA>(h1, av[k], o[k]);
-                    }
-                }
-            }
+                blocks::inverse_block_approx::<FMA, IBLOCK>(rec_lo, &a_win, b0 + s0)
+            };
             // Keeps the accumulators in their natural layout: without it LLVM moves the
             // interleave below into the tap loop as shuffles, and the approximation-only
             // blocks run at half speed.

@@ -17,6 +17,10 @@
 //!   filter wraps around the signal more than once) are allowed and listed in
 //!   [`Dwt::warnings`].
 
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+mod block_portable;
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+mod block_simd128;
 mod kernel;
 mod mode;
 mod packed;
