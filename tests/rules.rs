@@ -435,3 +435,50 @@ fn robust_swt_wiener_preset_is_the_wiener_rule_over_robust_swt_sure() {
     assert!(w.model.as_ref().is_some_and(|m| m.robust));
     assert!(variance(&w.signal) < variance(&x));
 }
+
+/// `mad` on long bands (where the sampled bracket and, in the SIMD build, the vector pass
+/// run) equals the sorted median bit for bit: odd and even lengths, ties and zeros, a band
+/// whose strided sample lies (so the fallback runs), and lengths that leave a tail.
+#[test]
+fn mad_of_long_bands_equals_the_sorted_median() {
+    fn sorted_median(d: &[f64]) -> f64 {
+        let mut a: Vec<f64> = d.iter().map(|v| v.abs()).collect();
+        a.sort_by(f64::total_cmp);
+        let n = a.len();
+        if n % 2 == 1 {
+            a[n / 2]
+        } else {
+            0.5 * (a[n / 2 - 1] + a[n / 2])
+        }
+    }
+    let mut s = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = move || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    for n in [16_384, 16_385, 40_001, 65_538, 100_003] {
+        let noise: Vec<f64> = (0..n).map(|_| next()).collect();
+        let ties: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
+        let zeros: Vec<f64> = (0..n)
+            .map(|i| if i % 3 == 0 { 0.0 } else { next() })
+            .collect();
+        // Every 4th value huge: a strided sample of 4096 may see only those.
+        let spiky: Vec<f64> = (0..n)
+            .map(|i| if i % 4 == 0 { 1e6 } else { next() })
+            .collect();
+        for (name, d) in [
+            ("noise", noise),
+            ("ties", ties),
+            ("zeros", zeros),
+            ("spiky", spiky),
+        ] {
+            assert_eq!(
+                gyrowave::threshold::mad(&d).to_bits(),
+                sorted_median(&d).to_bits(),
+                "{name}, n = {n}"
+            );
+        }
+    }
+}

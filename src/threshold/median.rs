@@ -63,10 +63,22 @@ fn run(d: &[f64], work: &mut [f64], mut sums: Option<&mut SumSq>) -> f64 {
         // front of `work` (the write position never passes the read position).
         let (mut below, mut inside) = (0usize, 0usize);
         for (b, block) in d.chunks(FUSE).enumerate() {
-            for (i, v) in (b * FUSE..).zip(block) {
+            // The values the vector pass leaves (all of them without it), from position i0.
+            #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+            let (i0, rest) = {
+                let done =
+                    split_pass_simd128(block, work, lo, hi, &mut below, &mut inside, b * FUSE);
+                (b * FUSE + done, &block[done..])
+            };
+            #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+            let (i0, rest) = (b * FUSE, block);
+            for (i, v) in (i0..).zip(rest) {
                 let a = v.abs();
                 below += usize::from(a < lo);
-                work[inside.min(i)] = a;
+                debug_assert!(inside <= i && i < work.len());
+                // SAFETY: inside counts values among the i before this one, so inside ≤ i,
+                // and i < d.len() = work.len().
+                unsafe { *work.get_unchecked_mut(inside) = a };
                 inside += usize::from(a >= lo && a <= hi);
             }
             if let Some(s) = sums.as_deref_mut() {
@@ -86,6 +98,47 @@ fn run(d: &[f64], work: &mut [f64], mut sums: Option<&mut SumSq>) -> f64 {
         *w = v.abs();
     }
     middle(work, d.len() / 2, d.len() % 2 == 0)
+}
+
+/// The pairs of `block` (at `offset` in the band) through the bracket pass with f64x2
+/// comparisons and counts; returns how many values it took (the even part).
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+#[inline(always)]
+fn split_pass_simd128(
+    block: &[f64],
+    work: &mut [f64],
+    lo: f64,
+    hi: f64,
+    below: &mut usize,
+    inside: &mut usize,
+    offset: usize,
+) -> usize {
+    use core::arch::wasm32::*;
+    let (lo_v, hi_v) = (f64x2_splat(lo), f64x2_splat(hi));
+    let mut below_v = i64x2_splat(0);
+    let mut at = *inside;
+    let pairs = block.chunks_exact(2);
+    let done = block.len() - pairs.remainder().len();
+    assert!(offset + done <= work.len());
+    for (k, p) in pairs.enumerate() {
+        // SAFETY: p has 2 values; v128.load needs no alignment.
+        let a = f64x2_abs(unsafe { v128_load(p.as_ptr().cast::<v128>()) });
+        // Masks are all ones (−1) where true.
+        below_v = i64x2_sub(below_v, f64x2_lt(a, lo_v));
+        let keep = v128_and(f64x2_ge(a, lo_v), f64x2_le(a, hi_v));
+        debug_assert!(at <= offset + 2 * k);
+        // SAFETY: at counts kept values before position offset + 2k, so at ≤ offset + 2k and
+        // at + 1 ≤ offset + 2k + 1 < work.len() (asserted above).
+        unsafe {
+            *work.get_unchecked_mut(at) = f64x2_extract_lane::<0>(a);
+            at += (i64x2_extract_lane::<0>(keep) & 1) as usize;
+            *work.get_unchecked_mut(at) = f64x2_extract_lane::<1>(a);
+            at += (i64x2_extract_lane::<1>(keep) & 1) as usize;
+        }
+    }
+    *below += (i64x2_extract_lane::<0>(below_v) + i64x2_extract_lane::<1>(below_v)) as usize;
+    *inside = at;
+    done
 }
 
 /// The order statistic of rank `r` (0-based) of `a`, or the mean of ranks r − 1 and r when
