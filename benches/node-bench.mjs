@@ -48,7 +48,13 @@ if (process.argv[2] === '--memory-probe') {
   const rss = statusBytes('VmRSS');
   const wasm0 = g.memoryBytes();
   const out = g.denoise(x);
-  console.log(JSON.stringify({ n, extraBytes: statusBytes('VmHWM') - rss, wasmGrowth: g.memoryBytes() - wasm0, len: out.signal.length }));
+  const extraBytes = statusBytes('VmHWM') - rss;
+  // The floor under the package's one output copy: a new Float64Array filled from another,
+  // once, in memory this process has not touched yet (as a user's single call).
+  const t0 = performance.now();
+  const copy = new Float64Array(x);
+  const copySeconds = (performance.now() - t0) / 1e3;
+  console.log(JSON.stringify({ n, extraBytes, wasmGrowth: g.memoryBytes() - wasm0, copySeconds, len: out.signal.length + copy.length }));
   process.exit(0);
 }
 
@@ -187,7 +193,7 @@ for (let round = 0; round < rounds; round++) {
 for (const row of rows) {
   const probe = spawnSync(process.execPath, [fileURLToPath(import.meta.url), '--memory-probe', String(row.n)], { encoding: 'utf8' });
   const m = jsonLines(probe.stdout ?? '')[0];
-  if (m) Object.assign(row.wasm, { extraBytes: m.extraBytes, wasmGrowth: m.wasmGrowth });
+  if (m) Object.assign(row.wasm, { extraBytes: m.extraBytes, wasmGrowth: m.wasmGrowth, copy: m.copySeconds });
   if (native) {
     const mem = spawnSync(nativeBin, ['--memory', String(row.n)], { encoding: 'utf8' });
     const j = jsonLines(mem.stdout ?? '')[0];
@@ -238,4 +244,11 @@ if (args.has('--json')) {
   const growth = rows.map((r) => (r.wasm.wasmGrowth === undefined ? null : `${r.label}: ${(r.wasm.wasmGrowth / (8 * r.n)).toFixed(2)}× the input`)).filter(Boolean);
   if (growth.length) console.log(`wasm memory grown by the call: ${growth.join(', ')} (the copy, reused as the output, + the packed bands).`);
   console.log('wasm has no FMA and 2-lane vectors: its ceiling is about 1/4 of the native peak above.');
+  const copies = rows.filter((r) => r.wasm.copy).map((r) => `${r.label}: ${(r.wasm.copy * 1e3).toFixed(1)} ms`);
+  let thp = null;
+  try {
+    thp = /\[(\w+)\]/.exec(readFileSync('/sys/kernel/mm/transparent_hugepage/enabled', 'utf8'))?.[1] ?? null;
+  } catch {}
+  if (thp) console.log(`transparent huge pages: ${thp} (numpy asks for them on large arrays; Node's ArrayBuffers do not).`);
+  if (copies.length) console.log(`a new Float64Array copied from another once in fresh memory (the floor under the package's one output copy, mostly the page faults of its first touch) takes ${copies.join(', ')} here.`);
 }
