@@ -806,17 +806,21 @@ fn assert_only_cells_changed(original: &[u8], out: &[u8], log: &Log, replaced: &
     }
 }
 
+/// Each rate column's replacement by its own values, for `rewrite_columns`.
+fn own_values(log: &Log) -> Vec<(usize, &[f64])> {
+    log.rate_columns
+        .iter()
+        .zip(&log.rates)
+        .map(|(&c, v)| (c, &v[..]))
+        .collect()
+}
+
 #[test]
 fn rewriting_with_own_values_round_trips() {
     for name in GOOD {
         let original = fixture(name);
         let log = read(name);
-        let all: Vec<(usize, &[f64])> = log
-            .rate_columns
-            .iter()
-            .zip(&log.rates)
-            .map(|(&c, v)| (c, &v[..]))
-            .collect();
+        let all = own_values(&log);
         for repl in [&all[..], &all[..1]] {
             let out = rewrite_columns(&original, &log, repl).unwrap();
             let again = read_log(&out, &ReadOptions::default()).unwrap();
@@ -1104,12 +1108,7 @@ proptest! {
         let whole = read_log(&text, &opts);
         prop_assert_eq!(&read_chunked(&text, &opts, &sizes), &whole);
         if let Ok(log) = whole {
-            let repl: Vec<(usize, &[f64])> = log
-                .rate_columns
-                .iter()
-                .zip(&log.rates)
-                .map(|(&c, v)| (c, &v[..]))
-                .collect();
+            let repl = own_values(&log);
             let out = rewrite_columns(&text, &log, &repl).unwrap();
             // Detection on text like this can decide differently once the numbers are written
             // in their shortest form (`0,` becomes `0,0`, which a whitespace-delimited file's
@@ -1129,12 +1128,7 @@ fn pinned_options_read_a_rewritten_file_as_the_original_was_read() {
     // a stray quote, a cut-off last line.
     for text in [&b"0,\t.\r,1 ."[..], b".0\" 1,\r0;", b"0\t0\n0;\t0.\n,0"] {
         let log = read_log(text, &ReadOptions::default()).unwrap();
-        let repl: Vec<(usize, &[f64])> = log
-            .rate_columns
-            .iter()
-            .zip(&log.rates)
-            .map(|(&c, v)| (c, &v[..]))
-            .collect();
+        let repl = own_values(&log);
         let out = rewrite_columns(text, &log, &repl).unwrap();
         let again = read_log(&out, &log.pinned_options()).unwrap();
         assert_eq!(

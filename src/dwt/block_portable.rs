@@ -79,10 +79,11 @@ fn forward_block_split<const N: usize>(
     (a, d)
 }
 
-/// One block of inverse outputs with the detail taps: `e[k] = Σ_l h(2l) A[start − l + k] +
-/// g(2l) D[start − l + k]`, `o[k]` with the odd taps, for `k < N` (`start` ≥ taps/2 − 1).
+/// One block of inverse outputs: `e[k] = Σ_l h(2l) A[start − l + k] + g(2l) D[start − l + k]`,
+/// `o[k]` with the odd taps, for `k < N` (`start` ≥ taps/2 − 1). Without `DENSE` (all the
+/// window's details are zero) the detail taps are left out and `d_win` is not read.
 #[inline(always)]
-pub(super) fn inverse_block<const FMA: bool, const N: usize>(
+pub(super) fn inverse_block<const FMA: bool, const N: usize, const DENSE: bool>(
     rec_lo: &[f64],
     rec_hi: &[f64],
     a_win: &[f64],
@@ -94,33 +95,19 @@ pub(super) fn inverse_block<const FMA: bool, const N: usize>(
     for l in 0..rec_lo.len() / 2 {
         let at = start - l;
         let av = &a_win[at..at + N];
-        let dv = &d_win[at..at + N];
         let (h0, h1) = (rec_lo[2 * l], rec_lo[2 * l + 1]);
-        let (g0, g1) = (rec_hi[2 * l], rec_hi[2 * l + 1]);
-        for k in 0..N {
-            e[k] = madd::<FMA>(g0, dv[k], madd::<FMA>(h0, av[k], e[k]));
-            o[k] = madd::<FMA>(g1, dv[k], madd::<FMA>(h1, av[k], o[k]));
-        }
-    }
-    (e, o)
-}
-
-/// [`inverse_block`] without the detail taps (all the window's details are zero).
-#[inline(always)]
-pub(super) fn inverse_block_approx<const FMA: bool, const N: usize>(
-    rec_lo: &[f64],
-    a_win: &[f64],
-    start: usize,
-) -> ([f64; N], [f64; N]) {
-    let mut e = [0.0f64; N];
-    let mut o = [0.0f64; N];
-    for l in 0..rec_lo.len() / 2 {
-        let at = start - l;
-        let av = &a_win[at..at + N];
-        let (h0, h1) = (rec_lo[2 * l], rec_lo[2 * l + 1]);
-        for k in 0..N {
-            e[k] = madd::<FMA>(h0, av[k], e[k]);
-            o[k] = madd::<FMA>(h1, av[k], o[k]);
+        if DENSE {
+            let dv = &d_win[at..at + N];
+            let (g0, g1) = (rec_hi[2 * l], rec_hi[2 * l + 1]);
+            for k in 0..N {
+                e[k] = madd::<FMA>(g0, dv[k], madd::<FMA>(h0, av[k], e[k]));
+                o[k] = madd::<FMA>(g1, dv[k], madd::<FMA>(h1, av[k], o[k]));
+            }
+        } else {
+            for k in 0..N {
+                e[k] = madd::<FMA>(h0, av[k], e[k]);
+                o[k] = madd::<FMA>(h1, av[k], o[k]);
+            }
         }
     }
     (e, o)

@@ -76,10 +76,11 @@ pub(super) fn forward_block<const FMA: bool, const N: usize>(
     (a, d)
 }
 
-/// The inverse block with detail taps: `e[k] = Σ_l h(2l) A[s − l + k] + g(2l) D[s − l + k]`
-/// and `o[k]` with the odd taps, `s = start` (≥ taps/2 − 1), for `k < N`.
+/// The inverse block: `e[k] = Σ_l h(2l) A[s − l + k] + g(2l) D[s − l + k]` and `o[k]` with
+/// the odd taps, `s = start` (≥ taps/2 − 1), for `k < N`. Without `DENSE` (all the window's
+/// details are zero) the detail taps are left out and `d_win` is not read.
 #[inline(always)]
-pub(super) fn inverse_block<const FMA: bool, const N: usize>(
+pub(super) fn inverse_block<const FMA: bool, const N: usize, const DENSE: bool>(
     rec_lo: &[f64],
     rec_hi: &[f64],
     a_win: &[f64],
@@ -88,7 +89,7 @@ pub(super) fn inverse_block<const FMA: bool, const N: usize>(
 ) -> ([f64; N], [f64; N]) {
     let pairs = rec_lo.len() / 2;
     assert!(N % SUB == 0 && rec_hi.len() == rec_lo.len() && start + 1 >= pairs);
-    assert!(a_win.len() >= start + N && d_win.len() >= start + N);
+    assert!(a_win.len() >= start + N && (!DENSE || d_win.len() >= start + N));
     let (ap, dp) = (a_win.as_ptr(), d_win.as_ptr());
     let mut e = [0.0f64; N];
     let mut o = [0.0f64; N];
@@ -97,46 +98,22 @@ pub(super) fn inverse_block<const FMA: bool, const N: usize>(
         let mut acc_o = [f64x2_splat(0.0); VECS];
         for l in 0..pairs {
             let (h0, h1) = (f64x2_splat(rec_lo[2 * l]), f64x2_splat(rec_lo[2 * l + 1]));
-            let (g0, g1) = (f64x2_splat(rec_hi[2 * l]), f64x2_splat(rec_hi[2 * l + 1]));
             let at = start - l + h;
-            for i in 0..VECS {
-                // SAFETY: at + 2i + 1 ≤ start + N − 1, within both windows (asserted).
-                let (av, dv) = unsafe { (load(ap, at + 2 * i), load(dp, at + 2 * i)) };
-                acc_e[i] = madd2(acc_e[i], h0, av, g0, dv);
-                acc_o[i] = madd2(acc_o[i], h1, av, g1, dv);
-            }
-        }
-        for i in 0..VECS {
-            store(&mut e, h + 2 * i, acc_e[i]);
-            store(&mut o, h + 2 * i, acc_o[i]);
-        }
-    }
-    (e, o)
-}
-
-/// [`inverse_block`] without the detail taps (all the window's details are zero).
-#[inline(always)]
-pub(super) fn inverse_block_approx<const FMA: bool, const N: usize>(
-    rec_lo: &[f64],
-    a_win: &[f64],
-    start: usize,
-) -> ([f64; N], [f64; N]) {
-    let pairs = rec_lo.len() / 2;
-    assert!(N % SUB == 0 && start + 1 >= pairs && a_win.len() >= start + N);
-    let ap = a_win.as_ptr();
-    let mut e = [0.0f64; N];
-    let mut o = [0.0f64; N];
-    for h in (0..N).step_by(SUB) {
-        let mut acc_e = [f64x2_splat(0.0); VECS];
-        let mut acc_o = [f64x2_splat(0.0); VECS];
-        for l in 0..pairs {
-            let (h0, h1) = (f64x2_splat(rec_lo[2 * l]), f64x2_splat(rec_lo[2 * l + 1]));
-            let at = start - l + h;
-            for i in 0..VECS {
-                // SAFETY: at + 2i + 1 ≤ start + N − 1, within the window (asserted).
-                let av = unsafe { load(ap, at + 2 * i) };
-                acc_e[i] = f64x2_add(acc_e[i], f64x2_mul(h0, av));
-                acc_o[i] = f64x2_add(acc_o[i], f64x2_mul(h1, av));
+            if DENSE {
+                let (g0, g1) = (f64x2_splat(rec_hi[2 * l]), f64x2_splat(rec_hi[2 * l + 1]));
+                for i in 0..VECS {
+                    // SAFETY: at + 2i + 1 ≤ start + N − 1, within both windows (asserted).
+                    let (av, dv) = unsafe { (load(ap, at + 2 * i), load(dp, at + 2 * i)) };
+                    acc_e[i] = madd2(acc_e[i], h0, av, g0, dv);
+                    acc_o[i] = madd2(acc_o[i], h1, av, g1, dv);
+                }
+            } else {
+                for i in 0..VECS {
+                    // SAFETY: at + 2i + 1 ≤ start + N − 1, within the window (asserted).
+                    let av = unsafe { load(ap, at + 2 * i) };
+                    acc_e[i] = f64x2_add(acc_e[i], f64x2_mul(h0, av));
+                    acc_o[i] = f64x2_add(acc_o[i], f64x2_mul(h1, av));
+                }
             }
         }
         for i in 0..VECS {

@@ -355,9 +355,9 @@ fn inverse_generic<const FMA: bool, F: Fn(f64) -> f64>(
             let window_end = (b0 + IBLOCK + s0).min(width);
             let dense = nonzero[b0 / IBLOCK..window_end.div_ceil(IBLOCK)].contains(&true);
             let (e, o) = if dense {
-                blocks::inverse_block::<FMA, IBLOCK>(rec_lo, rec_hi, &a_win, &d_win, b0 + s0)
+                blocks::inverse_block::<FMA, IBLOCK, true>(rec_lo, rec_hi, &a_win, &d_win, b0 + s0)
             } else {
-                blocks::inverse_block_approx::<FMA, IBLOCK>(rec_lo, &a_win, b0 + s0)
+                blocks::inverse_block::<FMA, IBLOCK, false>(rec_lo, rec_hi, &a_win, &d_win, b0 + s0)
             };
             // Keeps the accumulators in their natural layout: without it LLVM moves the
             // interleave below into the tap loop as shuffles, and the approximation-only
