@@ -392,6 +392,13 @@ export interface ParsedLog {
    * columns. `column` indexes `header`; `values` has `rows` finite numbers.
    */
   rewrite(original: Uint8Array, replacements: Array<{ column: number; values: Signal }>): Uint8Array;
+  /**
+   * Options that make {@link readLog} read a file of this layout as this log was read:
+   * delimiter, decimal mark, header, time and rate columns (by index), nothing detected. Use
+   * them to read a rewritten file back exactly, whatever its new numbers would make detection
+   * decide on odd text.
+   */
+  pinnedOptions(): ReadOptions;
   /** Frees the WebAssembly memory now. */
   free(): void;
 }

@@ -320,6 +320,33 @@ impl ParsedLog {
         }
     }
 
+    /// `readLog` options that read a file of this layout as this log was read (see
+    /// `Log::pinned_options`): `{ delimiter, decimalComma, columns, hasHeader?, timeColumn? |
+    /// noTimeColumn }`, columns by index.
+    #[wasm_bindgen(js_name = pinnedOptions)]
+    pub fn pinned_options(&self) -> LogResult<JsValue> {
+        let p = self.log.pinned_options();
+        let obj = Object::new();
+        let delimiter = p.delimiter.unwrap_or(self.log.dialect.delimiter);
+        set(&obj, "delimiter", &delimiter.name().into())?;
+        set(&obj, "decimalComma", &self.log.dialect.decimal_comma.into())?;
+        if let Some(h) = p.has_header {
+            set(&obj, "hasHeader", &h.into())?;
+        }
+        match self.log.time_column {
+            Some(t) => set(&obj, "timeColumn", &(t as f64).into())?,
+            None => set(&obj, "noTimeColumn", &true.into())?,
+        }
+        let columns: Array = self
+            .log
+            .rate_columns
+            .iter()
+            .map(|&c| JsValue::from(c as f64))
+            .collect();
+        set(&obj, "columns", &columns)?;
+        Ok(obj.into())
+    }
+
     /// The original file with the numbers of some columns replaced, everything else byte for
     /// byte: `replacements` is an array of `{ column, values }` (column indexes `header`).
     pub fn rewrite(&self, original: JsValue, replacements: JsValue) -> LogResult<Uint8Array> {

@@ -230,3 +230,20 @@ test('--progress reports on stderr', () => {
   assert.equal(r.code, 0);
   assert.match(r.err, /reading gyro3\.csv: 100% \(0\.0 MB, 512 rows\)/);
 });
+
+test('rewrite keeps decimal marks, and pinnedOptions reads a rewritten file as the original was read', () => {
+  const enc = new TextEncoder();
+  const log = readLog(enc.encode('time;gx;gy\n0;1,000;2\n1;1,5;3\n'));
+  assert.deepEqual(log.pinnedOptions(), { delimiter: 'semicolon', decimalComma: true, hasHeader: true, timeColumn: 0, columns: [1, 2] });
+  const out = log.rewrite(enc.encode('time;gx;gy\n0;1,000;2\n1;1,5;3\n'), [{ column: 1, values: [2, 1e-7] }, { column: 2, values: [4, 5] }]);
+  assert.equal(new TextDecoder().decode(out), 'time;gx;gy\n0;2,0;4\n1;1,0e-7;5\n');
+  // Odd text on which detection decides differently once `0,` is written `0,0`: the pinned
+  // options still read the values that were written.
+  const odd = enc.encode('0,\t.\r,1 .');
+  const first = readLog(odd);
+  const values = first.rateValues(0);
+  const back = first.rewrite(odd, [{ column: first.rateColumns[0], values }]);
+  const pinned = readLog(back, first.pinnedOptions());
+  assert.deepEqual([...pinned.rateValues(0)], [...values]);
+  assert.deepEqual(first.pinnedOptions(), { delimiter: 'whitespace', decimalComma: true, hasHeader: false, noTimeColumn: true, columns: [0] });
+});

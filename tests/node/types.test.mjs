@@ -26,6 +26,7 @@ const d: Denoised = denoise(x, { rule: 'level-mad', threshold: 'hard' });
 const m: number | undefined = d.model?.sigmaW2;
 const log: ParsedLog = readLog(new Uint8Array(0), { columns: ['gx', 2], delimiter: 'tab' });
 const csv: Uint8Array = writeCsv(log.header, [log.rateValues(0)]);
+const again: ParsedLog = readLog(log.rewrite(new Uint8Array(0), [{ column: 1, values: [1] }]), log.pinnedOptions());
 const rate: number = analyseTime(x).sampleRate;
 const p: Promise<void> = init(new Uint8Array(0));
 const q: Promise<void> = coreInit();
@@ -40,7 +41,7 @@ denoise(x, { rule: 'wiener', wienerPilot: 'wiener' });
 estimateNoise('1,2,3');
 // @ts-expect-error seed is required
 synthesize({ length: 1, gamma: 1, q: 1, sigmaW2: 1 });
-export { names, first, y, g, m, csv, rate, p, q };
+export { names, first, y, g, m, csv, again, rate, p, q };
 `;
 
 for (const resolution of ['node16', 'bundler']) {
