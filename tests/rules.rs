@@ -451,13 +451,9 @@ fn mad_of_long_bands_equals_the_sorted_median() {
             0.5 * (a[n / 2 - 1] + a[n / 2])
         }
     }
-    let mut s = 0x9e37_79b9_7f4a_7c15u64;
-    let mut next = move || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-    };
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+    let mut next = move || rng.random_range(-0.5..0.5f64);
     for n in [16_384, 16_385, 40_001, 65_538, 100_003] {
         let noise: Vec<f64> = (0..n).map(|_| next()).collect();
         let ties: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();

@@ -212,9 +212,10 @@ impl<'a> LogRewriter<'a> {
 /// The new numbers are the shortest text that reads back as the same `f64` (see
 /// [`format_number`](super::format_number)), with a decimal comma when the log uses one (quoted
 /// when the delimiter is also a comma). A number whose cell held a decimal separator keeps one
-/// (`1.000` becomes `2.0`, not `2`), so the new file's separator is detected as the old one's. Everything else is passed through byte for byte: BOM,
-/// comments, blank lines, the header, line endings, the other columns (including text ones),
-/// the spaces and quotes around the replaced numbers, and a dropped incomplete last line.
+/// (`1.000` becomes `2.0`, not `2`), so the new file's separator is detected as the old one's.
+/// Everything else is passed through byte for byte: BOM, comments, blank lines, the header,
+/// line endings, the other columns (including text ones), the spaces and quotes around the
+/// replaced numbers, and a dropped incomplete last line.
 ///
 /// # Errors
 /// As [`LogRewriter::new`], [`LogRewriter::push`] and [`LogRewriter::finish`].

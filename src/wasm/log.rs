@@ -326,23 +326,27 @@ impl ParsedLog {
     #[wasm_bindgen(js_name = pinnedOptions)]
     pub fn pinned_options(&self) -> LogResult<JsValue> {
         let p = self.log.pinned_options();
+        let index = |c: &ColumnRef| match c {
+            ColumnRef::Index(i) => JsValue::from(*i as f64),
+            ColumnRef::Name(n) => JsValue::from(n.as_str()),
+        };
         let obj = Object::new();
-        let delimiter = p.delimiter.unwrap_or(self.log.dialect.delimiter);
-        set(&obj, "delimiter", &delimiter.name().into())?;
-        set(&obj, "decimalComma", &self.log.dialect.decimal_comma.into())?;
+        if let Some(d) = p.delimiter {
+            set(&obj, "delimiter", &d.name().into())?;
+        }
+        if let Some(dc) = p.decimal_comma {
+            set(&obj, "decimalComma", &dc.into())?;
+        }
         if let Some(h) = p.has_header {
             set(&obj, "hasHeader", &h.into())?;
         }
-        match self.log.time_column {
-            Some(t) => set(&obj, "timeColumn", &(t as f64).into())?,
-            None => set(&obj, "noTimeColumn", &true.into())?,
+        if let Some(t) = &p.time_column {
+            set(&obj, "timeColumn", &index(t))?;
         }
-        let columns: Array = self
-            .log
-            .rate_columns
-            .iter()
-            .map(|&c| JsValue::from(c as f64))
-            .collect();
+        if p.no_time_column {
+            set(&obj, "noTimeColumn", &true.into())?;
+        }
+        let columns: Array = p.columns.iter().map(index).collect();
         set(&obj, "columns", &columns)?;
         Ok(obj.into())
     }
