@@ -3,6 +3,7 @@
 // entry, `gyrowave/core`, is for pages and workers that load the .wasm bytes themselves.
 // Every function is the Rust binding of src/wasm/; types and docs are in index.d.ts.
 import initGlue, * as glue from './gyrowave.js';
+import { checkParallelOptions } from './parallel-options.js';
 
 let ready = false;
 let exports = null;
@@ -63,6 +64,19 @@ export const wavedec = (signal, options) => call('wavedec', [signal, options]);
 export const waverec = (coeffs, options) => call('waverec', [coeffs, options]);
 export const estimateNoise = (signal, options) => call('estimateNoise', [signal, options]);
 export const denoise = (signal, options) => call('denoise', [signal, options]);
+/**
+ * denoise(), resolved as a promise. This is the browser's (and the core entry's)
+ * denoiseParallel: it runs on the calling thread. Node's entry has the threaded one
+ * (parallel.js); in a page, run one worker per axis instead.
+ */
+export async function denoiseParallel(signal, options, parallel) {
+  checkParallelOptions(parallel);
+  return denoise(signal, options);
+}
+
+/** Nothing to stop outside Node (see denoiseParallel). */
+export async function closeWorkers() {}
+
 export const synthesize = (params) => call('synthesize', [params]);
 export const allan = (signal, options) => call('allan', [signal, options]);
 export const noiseTerms = (x, options) => call('noiseTerms', [x, options]);

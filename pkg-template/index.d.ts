@@ -255,6 +255,43 @@ export interface Denoised {
  */
 export function denoise(signal: Signal, options?: DenoiseOptions): Denoised;
 
+/** The third argument of {@link denoiseParallel}. */
+export interface ParallelOptions {
+  /** Worker threads, one segment each: 1 to 64. Default: the machine's available
+   * parallelism, at most 8. `1` runs {@link denoise} on the calling thread. */
+  threads?: number;
+}
+
+/**
+ * {@link denoise} on worker threads (Node): the signal is cut into one segment per thread, each
+ * transformed with a margin on both sides, the model and thresholds are decided once on the
+ * assembled bands, and each thread reconstructs its own samples. The result is `denoise`'s,
+ * value for value; its `signal` is a `Float64Array` over a `SharedArrayBuffer`, which the
+ * threads fill directly.
+ *
+ * Each thread takes at least 65 536 samples (fewer threads run on shorter signals). What the
+ * segments do not cover runs `denoise` itself (and resolves to a plain array): signals shorter
+ * than 131 072 samples or that are not `Float64Array`s, lengths that are not a multiple of
+ * 2^J, the SWT, the symmetric mode, detrending, the `wiener` rule, and data that `denoise`
+ * rescales. Calls
+ * run one at a time. In browsers and from `gyrowave/core` this runs `denoise` on the calling
+ * thread (in a page, run one worker per axis).
+ *
+ * Memory: the module keeps two shared buffers of the signal's size between calls (the
+ * signal's copy for the threads and the assembled bands) until {@link closeWorkers}; each
+ * thread's WebAssembly memory holds its segment (16 bytes per sample).
+ * @throws (rejects with) Error for invalid signals, options or `parallel`, as `denoise`.
+ */
+export function denoiseParallel(
+  signal: Signal,
+  options?: DenoiseOptions,
+  parallel?: ParallelOptions,
+): Promise<Denoised>;
+
+/** Stops {@link denoiseParallel}'s worker threads and frees its shared buffers; a later call
+ * starts new ones. (Idle workers never keep a process alive, so this is optional.) */
+export function closeWorkers(): Promise<void>;
+
 /** Parameters of {@link synthesize}: rate = bias + 1/f^γ (Kasdin) + white. */
 export interface SynthParams {
   /** Number of samples, 1 ≤ length ≤ 2^24. */

@@ -6,3 +6,5 @@ import { initSync } from './core.js';
 initSync(readFileSync(new URL('./gyrowave_bg.wasm', import.meta.url)));
 
 export * from './core.js';
+// The threaded denoiseParallel (these names shadow core.js's single-thread ones).
+export { denoiseParallel, closeWorkers } from './parallel.js';

@@ -31,6 +31,7 @@ mod detrend;
 mod prepared;
 mod preset;
 mod rules;
+pub mod segments;
 mod transform;
 mod wiener;
 
@@ -314,24 +315,63 @@ fn robust_stat(m: usize, mad_m: f64, count: usize) -> ScaleStat {
 }
 
 fn fit_model(p: &mut Prepared, o: &EstimateOptions) -> Result<Estimate> {
-    let used = selected_scales(o)?;
-    let n = p.n;
     let bands = p.bands.details();
     // One read of each band: its MAD and the classic statistic, m = 1 .. J.
-    let (mads, sums): (Vec<f64>, Vec<f64>) = bands
+    let stats: Vec<BandStats> = bands
         .iter()
-        .map(|d| mad_and_sum_sq_in(d, &mut p.work))
-        .unzip();
+        .map(|d| BandStats::of(d, &mut p.work))
+        .collect();
+    fit_stats(&stats, &p.counts, p.n, p.plan.warnings(), o)
+}
+
+/// What the fit needs of one detail band: its length, median |d| and Σ d².
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BandStats {
+    /// The band's length.
+    pub len: usize,
+    /// median |d| (not centred), as [`crate::threshold::mad`].
+    pub mad: f64,
+    /// Σ d², in the band's order (the bits of [`crate::noise::ScaleStat::from_coeffs`]).
+    pub sum_sq: f64,
+}
+
+impl BandStats {
+    /// The statistics of one band, with one read of it; `work` (at least `d.len()` values)
+    /// is overwritten.
+    pub fn of(d: &[f64], work: &mut [f64]) -> BandStats {
+        let (mad, sum_sq) = mad_and_sum_sq_in(d, work);
+        BandStats {
+            len: d.len(),
+            mad,
+            sum_sq,
+        }
+    }
+}
+
+/// The fit from each detail band's statistics (`stats[m − 1]`), the counts N(m), the signal
+/// length and the transform's warnings; in the units of the bands (not unscaled).
+fn fit_stats(
+    stats: &[BandStats],
+    counts: &[usize],
+    n: usize,
+    plan_warnings: &[String],
+    o: &EstimateOptions,
+) -> Result<Estimate> {
+    let used = selected_scales(o)?;
+    let mads: Vec<f64> = stats.iter().map(|s| s.mad).collect();
     let all_classic: Vec<ScaleStat> = (1..=o.level)
-        .map(|m| classic_stat(m, bands[m - 1].len(), sums[m - 1], p.counts[m - 1]))
+        .map(|m| {
+            let s = stats[m - 1];
+            classic_stat(m, s.len, s.sum_sq, counts[m - 1])
+        })
         .collect();
     let classic: Vec<ScaleStat> = used.iter().map(|&m| all_classic[m - 1]).collect();
     let f = if o.robust {
-        let stats: Vec<ScaleStat> = used
+        let robust: Vec<ScaleStat> = used
             .iter()
-            .map(|&m| robust_stat(m, mads[m - 1], p.counts[m - 1]))
+            .map(|&m| robust_stat(m, mads[m - 1], counts[m - 1]))
             .collect();
-        fit(&stats, &o.fit)?
+        fit(&robust, &o.fit)?
     } else {
         fit(&classic, &o.fit)?
     };
@@ -352,7 +392,7 @@ fn fit_model(p: &mut Prepared, o: &EstimateOptions) -> Result<Estimate> {
             }
         })
         .collect();
-    let mut warnings: Vec<String> = p.plan.warnings().to_vec();
+    let mut warnings: Vec<String> = plan_warnings.to_vec();
     warnings.extend(f.warnings.iter().cloned());
     let classic = if o.robust {
         let c = fit(&classic, &o.fit)?;
@@ -451,31 +491,8 @@ fn run_denoise(x: Input<'_>, o: &DenoiseOptions) -> Result<Denoised> {
         return wiener::run_wiener(x, o);
     }
     let mut p = prepare(x, &o.estimate)?;
-    let n = p.n;
-    let wants_model = o.rule.needs_model()
-        || (o.rule.uses_noise_level() && o.estimate.noise_level == NoiseLevel::Model);
-    let mut model = if wants_model {
-        Some(fit_model(&mut p, &o.estimate)?)
-    } else {
-        None
-    };
-    let thresholds = rules::thresholds(
-        o.rule,
-        o.estimate.noise_level,
-        &p.bands.details(),
-        &p.counts,
-        n,
-        model.as_ref(),
-        &mut p.work,
-    );
-    if let Some(e) = model.as_mut() {
-        unscale(e, p.k)?;
-    }
+    let (model, thresholds, warnings) = decide(&mut p, o)?;
     let k = p.k;
-    let warnings = match &model {
-        Some(e) => e.warnings.clone(),
-        None => p.plan.warnings().to_vec(),
-    };
     let signal = p.reconstruct(Some((o.threshold, &thresholds)))?;
     let mut thresholds = thresholds;
     crate::scale::apply(&mut thresholds, k);
@@ -485,4 +502,37 @@ fn run_denoise(x: Input<'_>, o: &DenoiseOptions) -> Result<Denoised> {
         thresholds,
         warnings,
     })
+}
+
+/// Steps 3–4 on transformed bands: the model when the rule needs one (in the signal's units),
+/// the thresholds t_m, index m − 1, in the units of the prepared data (divided by 2^k), and
+/// the warnings.
+fn decide(
+    p: &mut Prepared,
+    o: &DenoiseOptions,
+) -> Result<(Option<Estimate>, Vec<f64>, Vec<String>)> {
+    let wants_model = o.rule.needs_model()
+        || (o.rule.uses_noise_level() && o.estimate.noise_level == NoiseLevel::Model);
+    let mut model = if wants_model {
+        Some(fit_model(p, &o.estimate)?)
+    } else {
+        None
+    };
+    let thresholds = rules::thresholds(
+        o.rule,
+        o.estimate.noise_level,
+        &p.bands.details(),
+        &p.counts,
+        p.n,
+        model.as_ref(),
+        &mut p.work,
+    );
+    if let Some(e) = model.as_mut() {
+        unscale(e, p.k)?;
+    }
+    let warnings = match &model {
+        Some(e) => e.warnings.clone(),
+        None => p.plan.warnings().to_vec(),
+    };
+    Ok((model, thresholds, warnings))
 }

@@ -186,22 +186,7 @@ impl Prepared {
         let mut signal = match self.bands {
             Bands::Packed { dwt, buf, .. } => {
                 let mut out = self.work;
-                // The thresholds are applied as the inverse reads each band (no pass of their
-                // own), with one monomorphised loop per threshold function.
-                match threshold {
-                    None => dwt.inverse_packed(&buf, &mut out, |_, w| w),
-                    Some((f, t)) => match f {
-                        ThresholdFn::Soft => dwt.inverse_packed(&buf, &mut out, |m, w| {
-                            ThresholdFn::Soft.apply(w, t[m - 1])
-                        }),
-                        ThresholdFn::Hard => dwt.inverse_packed(&buf, &mut out, |m, w| {
-                            ThresholdFn::Hard.apply(w, t[m - 1])
-                        }),
-                        ThresholdFn::Garrote => dwt.inverse_packed(&buf, &mut out, |m, w| {
-                            ThresholdFn::Garrote.apply(w, t[m - 1])
-                        }),
-                    },
-                }
+                inverse_thresholded(&dwt, &buf, &mut out, threshold);
                 drop(buf);
                 out.truncate(self.n);
                 out
@@ -219,4 +204,69 @@ impl Prepared {
         crate::scale::apply(&mut signal, self.k);
         Ok(signal)
     }
+}
+
+/// The inverse of packed bands into `out` (the chain, at least n values), each detail
+/// coefficient of scale m thresholded with `t[m − 1]` as it is read when a threshold is given:
+/// no pass of its own, one monomorphised loop per threshold function.
+pub(crate) fn inverse_thresholded(
+    dwt: &Dwt,
+    bands: &[f64],
+    out: &mut [f64],
+    threshold: Option<(ThresholdFn, &[f64])>,
+) {
+    match threshold {
+        None => dwt.inverse_packed(bands, out, |_, w| w),
+        Some((f, t)) => match f {
+            ThresholdFn::Soft => {
+                dwt.inverse_packed(bands, out, |m, w| ThresholdFn::Soft.apply(w, t[m - 1]))
+            }
+            ThresholdFn::Hard => {
+                dwt.inverse_packed(bands, out, |m, w| ThresholdFn::Hard.apply(w, t[m - 1]))
+            }
+            ThresholdFn::Garrote => {
+                dwt.inverse_packed(bands, out, |m, w| ThresholdFn::Garrote.apply(w, t[m - 1]))
+            }
+        },
+    }
+}
+
+/// The prepared form of bands made elsewhere: the packed periodized DWT of an n-sample signal
+/// of ordinary magnitude (k = 0) with no trend removed, as [`super::segments`] assembles it.
+///
+/// # Errors
+/// The options' errors (see [`super::estimate`]); [`crate::Error::LengthMismatch`] when
+/// `bands` does not have the packed length.
+pub(crate) fn from_packed(bands: Vec<f64>, n: usize, o: &EstimateOptions) -> Result<Prepared> {
+    let wavelet = Wavelet::new(&o.wavelet)?;
+    let plan = Plan::new(&wavelet, n, o.level, o.transform, o.mode)?;
+    let Plan::Periodic(dwt) = &plan else {
+        return Err(crate::Error::InvalidParameter {
+            name: "mode",
+            reason: "bands assembled from segments are those of the periodized DWT".into(),
+        });
+    };
+    if bands.len() != dwt.packed_len() {
+        return Err(crate::Error::LengthMismatch {
+            what: "packed bands".into(),
+            expected: dwt.packed_len(),
+            got: bands.len(),
+        });
+    }
+    let offsets = dwt.packed_offsets();
+    let counts = offsets.windows(2).skip(1).map(|w| w[1] - w[0]).collect();
+    let dwt = dwt.clone();
+    Ok(Prepared {
+        plan,
+        trend: (0.0, 0.0),
+        bands: Bands::Packed {
+            dwt,
+            buf: bands,
+            offsets,
+        },
+        counts,
+        work: vec![0.0; n.div_ceil(2)],
+        k: 0,
+        n,
+    })
 }

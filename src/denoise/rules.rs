@@ -19,16 +19,18 @@ pub(crate) fn thresholds(
     work: &mut [f64],
 ) -> Vec<f64> {
     let level = details.len();
-    let factor = universal_factor(n);
     match rule {
-        Rule::Fractal => model
-            .map(|e| e.scales.iter().map(|s| s.threshold).collect())
-            .unwrap_or_else(|| vec![0.0; level]),
-        Rule::Universal => vec![mad_in(details[level - 1], work) / MAD_TO_SIGMA * factor; level],
-        Rule::LevelMad => details
-            .iter()
-            .map(|d| mad_in(d, work) / MAD_TO_SIGMA * factor)
-            .collect(),
+        Rule::Fractal => from_mads(rule, &[], level, n, model).unwrap_or_default(),
+        Rule::Universal => {
+            // Only the finest band's MAD is used.
+            let mut mads = vec![0.0; level];
+            mads[level - 1] = mad_in(details[level - 1], work);
+            from_mads(rule, &mads, level, n, model).unwrap_or_default()
+        }
+        Rule::LevelMad => {
+            let mads: Vec<f64> = details.iter().map(|d| mad_in(d, work)).collect();
+            from_mads(rule, &mads, level, n, model).unwrap_or_default()
+        }
         // The Wiener rule has no thresholds of its own (see `super::wiener`); reached only when
         // called directly.
         Rule::Wiener => vec![0.0; level],
@@ -45,6 +47,27 @@ pub(crate) fn thresholds(
                 .collect()
         }
     }
+}
+
+/// t_m of the rules that need no more of the bands than their MADs (`mads[m − 1]`, median
+/// |d| of scale m; `fractal` needs none, `universal` the finest only), J = `level`; `None` for
+/// the other rules.
+pub(crate) fn from_mads(
+    rule: Rule,
+    mads: &[f64],
+    level: usize,
+    n: usize,
+    model: Option<&Estimate>,
+) -> Option<Vec<f64>> {
+    let factor = universal_factor(n);
+    Some(match rule {
+        Rule::Fractal => model
+            .map(|e| e.scales.iter().map(|s| s.threshold).collect())
+            .unwrap_or_else(|| vec![0.0; level]),
+        Rule::Universal => vec![mads[level - 1] / MAD_TO_SIGMA * factor; level],
+        Rule::LevelMad => mads.iter().map(|m| m / MAD_TO_SIGMA * factor).collect(),
+        _ => return None,
+    })
 }
 
 /// σ_m (signal unit), index m − 1, of the noise in `details` as `noise` says: one MAD of the

@@ -5,8 +5,8 @@ use super::convert::{f64_array, f64_vec_for, js_err, options, set, strings, to_j
 use super::transform::{DEFAULT_LEVEL, DEFAULT_WAVELET};
 use crate::allan::RateUnit;
 use crate::denoise::{
-    denoise_owned, estimate_owned, DenoiseOptions, Detrend, EstimateOptions, Mode, NoiseLevel,
-    Preset, Transform, WienerOptions,
+    denoise_owned, estimate_owned, DenoiseOptions, Detrend, Estimate, EstimateOptions, Mode,
+    NoiseLevel, Preset, Transform, WienerOptions,
 };
 use crate::noise::{FitOptions, Method};
 use crate::threshold::{Rule, ThresholdFn};
@@ -189,29 +189,50 @@ pub fn estimate_noise(signal: JsValue, opts: JsValue) -> WasmResult<JsValue> {
     Ok(out)
 }
 
-/// Denoises a signal; returns `{ signal: Float64Array, model, thresholds, warnings }`.
-#[wasm_bindgen(js_name = denoise)]
-pub fn denoise(signal: JsValue, opts: JsValue) -> WasmResult<Object> {
-    let o = options::<DenoiseOpts>(opts, "denoise")?;
-    let arw = arw_options(o.sample_rate, o.unit.as_deref(), "denoise")?;
-    let o = o.into_rust()?;
-    // The wiener rule holds the transforms of the data and of the pilot at once.
-    let stages = if o.rule == Rule::Wiener { 2 } else { 1 };
-    let x = f64_vec_for(&signal, "signal", stages * heap_per_sample(&o.estimate))?;
-    let d = denoise_owned(x, &o).map_err(js_err)?;
+/// The options of `denoise` (and `denoiseParallel`, named `func` in errors): the pipeline's
+/// options and the ARW's sample rate and unit when given.
+pub(super) fn denoise_options(
+    opts: JsValue,
+    func: &str,
+) -> WasmResult<(DenoiseOptions, Option<(f64, RateUnit)>)> {
+    let o = options::<DenoiseOpts>(opts, func)?;
+    let arw = arw_options(o.sample_rate, o.unit.as_deref(), func)?;
+    Ok((o.into_rust()?, arw))
+}
+
+/// `denoise`'s result object: `{ signal, model, thresholds, warnings }`, and `arw` when the
+/// options asked for it (null for a rule without a model).
+pub(super) fn denoised_object(
+    signal: &JsValue,
+    model: &Option<Estimate>,
+    thresholds: &[f64],
+    warnings: &[String],
+    arw: Option<(f64, RateUnit)>,
+) -> WasmResult<Object> {
     // Built by hand: serializing the signal through serde would make a JS Array of numbers.
     let obj = Object::new();
-    set(&obj, "signal", &f64_array(&d.signal))?;
-    set(&obj, "model", &to_js(&d.model)?)?;
-    set(&obj, "thresholds", &to_js(&d.thresholds)?)?;
-    set(&obj, "warnings", &strings(&d.warnings))?;
+    set(&obj, "signal", signal)?;
+    set(&obj, "model", &to_js(model)?)?;
+    set(&obj, "thresholds", &to_js(&thresholds)?)?;
+    set(&obj, "warnings", &strings(warnings))?;
     if let Some((fs, unit)) = arw {
-        // The ARW of the fitted σ_w² (null for a rule without a model).
-        let arw = match &d.model {
+        let arw = match model {
             Some(m) => to_js(&arw_term(m.sigma_w2, fs, unit))?,
             None => JsValue::NULL,
         };
         set(&obj, "arw", &arw)?;
     }
     Ok(obj)
+}
+
+/// Denoises a signal; returns `{ signal: Float64Array, model, thresholds, warnings }`.
+#[wasm_bindgen(js_name = denoise)]
+pub fn denoise(signal: JsValue, opts: JsValue) -> WasmResult<Object> {
+    let (o, arw) = denoise_options(opts, "denoise")?;
+    // The wiener rule holds the transforms of the data and of the pilot at once.
+    let stages = if o.rule == Rule::Wiener { 2 } else { 1 };
+    let x = f64_vec_for(&signal, "signal", stages * heap_per_sample(&o.estimate))?;
+    let d = denoise_owned(x, &o).map_err(js_err)?;
+    let signal = f64_array(&d.signal);
+    denoised_object(&signal, &d.model, &d.thresholds, &d.warnings, arw)
 }

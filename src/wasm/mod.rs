@@ -14,6 +14,7 @@ mod allan;
 mod convert;
 mod denoise;
 mod log;
+mod segments;
 mod synth;
 mod transform;
 

@@ -40,6 +40,8 @@ const valid = {
   arwFromWhiteVariance: () => assert.ok(g.arwFromWhiteVariance(1, { sampleRate: 100 }) !== undefined),
   // Initialisation helpers of gyrowave/core, re-exported by the Node entry.
   init: async () => g.init(),
+  denoiseParallel: async () => assert.equal((await g.denoiseParallel(x)).signal.length, x.length),
+  closeWorkers: async () => g.closeWorkers(),
   initSync: () => g.initSync(new Uint8Array(0)),
   isInitialised: () => assert.equal(g.isInitialised(), true),
   memoryBytes: () => assert.ok(g.memoryBytes() >= 65536),
@@ -123,7 +125,7 @@ test('every export of the package is covered by this file', () => {
   assert.deepEqual(missing, [], `exports without a hostile test: ${missing.join(', ')}`);
 });
 
-for (const name of exportsOf().filter((k) => !['init', 'initSync'].includes(k))) {
+for (const name of exportsOf().filter((k) => !['init', 'initSync', 'denoiseParallel', 'closeWorkers'].includes(k))) {
   test(`${name}: hostile arguments return or throw an Error, and the module stays alive`, () => {
     const f = g[name];
     const call = name === 'LogReader' ? (...a) => new f(...a) : (...a) => f(...a);
@@ -144,6 +146,32 @@ for (const name of exportsOf().filter((k) => !['init', 'initSync'].includes(k)))
     valid.readLog();
   });
 }
+
+test('denoiseParallel: hostile arguments resolve or reject with an Error, and the module stays alive', async () => {
+  let calls = 0;
+  const settle = async (what, run) => {
+    try {
+      await run();
+    } catch (e) {
+      assert.ok(!(e instanceof WebAssembly.RuntimeError), `${what}: a WebAssembly trap: ${e && e.message}`);
+      assert.ok(e instanceof Error && typeof e.message === 'string' && e.message.length > 0, `${what}: ${String(e)}`);
+    }
+    calls++;
+  };
+  for (const a of hostile) {
+    const name = String(a).slice(6, 40);
+    await settle(`denoiseParallel(${name})`, () => g.denoiseParallel(a()));
+    await settle(`denoiseParallel(x, undefined, ${name})`, () => g.denoiseParallel(x, undefined, a()));
+    for (const b of seconds) {
+      await settle(`denoiseParallel(${name}, ...)`, () => g.denoiseParallel(a(), b()));
+      await settle('denoiseParallel(x, ...)', () => g.denoiseParallel(x, b()));
+    }
+  }
+  assert.ok(calls > 100);
+  await valid.denoiseParallel();
+  valid.denoise();
+  await g.closeWorkers();
+});
 
 test('LogReader methods: hostile chunks, use after finish, and free', () => {
   const r = new g.LogReader();

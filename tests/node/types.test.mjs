@@ -12,7 +12,7 @@ const app = process.cwd(); // the temporary install made by scripts/test-node.sh
 
 const consumer = `
 import { wavedec, waverec, estimateNoise, denoise, synthesize, wavelets, readLog, writeCsv,
-  analyseTime, init, type NoiseEstimate, type Denoised, type ParsedLog } from 'gyrowave';
+  analyseTime, init, denoiseParallel, closeWorkers, type NoiseEstimate, type Denoised, type ParsedLog } from 'gyrowave';
 import { init as coreInit } from 'gyrowave/core';
 
 const x: Float64Array = synthesize({ length: 1024, gamma: 1, q: 1, sigmaW2: 1, seed: 1 });
@@ -28,6 +28,10 @@ const log: ParsedLog = readLog(new Uint8Array(0), { columns: ['gx', 2], delimite
 const csv: Uint8Array = writeCsv(log.header, [log.rateValues(0)]);
 const again: ParsedLog = readLog(log.rewrite(new Uint8Array(0), [{ column: 1, values: [1] }]), log.pinnedOptions());
 const rate: number = analyseTime(x).sampleRate;
+const par: Promise<Denoised> = denoiseParallel(x, { level: 4 }, { threads: 2 });
+const closed: Promise<void> = closeWorkers();
+// @ts-expect-error threads is a number
+denoiseParallel(x, undefined, { threads: '2' });
 const p: Promise<void> = init(new Uint8Array(0));
 const q: Promise<void> = coreInit();
 // @ts-expect-error misspelled option
@@ -41,7 +45,7 @@ denoise(x, { rule: 'wiener', wienerPilot: 'wiener' });
 estimateNoise('1,2,3');
 // @ts-expect-error seed is required
 synthesize({ length: 1, gamma: 1, q: 1, sigmaW2: 1 });
-export { names, first, y, g, m, csv, again, rate, p, q };
+export { names, first, y, g, m, csv, again, rate, par, closed, p, q };
 `;
 
 for (const resolution of ['node16', 'bundler']) {
