@@ -11,6 +11,9 @@
 // needs beyond its input, measured in a fresh process per engine and size (peak resident set
 // minus the resident set just before the call; for wasm also the module's memory).
 //
+// A fourth row, when the machine has more than one core: the package's denoiseParallel (worker
+// threads, one segment each, the same result as denoise); time only.
+//
 // PyWavelets' pipeline: wavedec(x, 'db10', 'periodization', 5), pywt.threshold(soft) per
 // detail band, waverec. It fits no model; gyrowave's figure includes the maximum-likelihood fit.
 import { spawnSync } from 'node:child_process';
@@ -78,6 +81,16 @@ function statusBytes(field) {
   }
 }
 
+async function bestAsync(fn, repeat) {
+  let b = Infinity;
+  for (let i = 0; i < repeat; i++) {
+    const t0 = process.hrtime.bigint();
+    await fn();
+    b = Math.min(b, Number(process.hrtime.bigint() - t0) / 1e9);
+  }
+  return b;
+}
+
 function best(fn, repeat) {
   let b = Infinity;
   for (let i = 0; i < repeat; i++) {
@@ -99,7 +112,9 @@ const jsonLines = (out) =>
 // after the other, and each figure is the best over all rounds. On a shared machine the
 // speed drifts over seconds; taking turns keeps such a drift from landing on one engine only.
 const rounds = Number(argValue('--rounds') ?? 3);
-const rows = SIZES.map(([n, label]) => ({ n, label, repeat: n <= 2_000_000 ? 7 : 3, wasm: {}, native: {}, pywt: {} }));
+const rows = SIZES.map(([n, label]) => ({ n, label, repeat: n <= 2_000_000 ? 7 : 3, wasm: {}, threads: {}, native: {}, pywt: {} }));
+// denoiseParallel's threads: the machine's parallelism, at most 8 (the package's default).
+const THREADS = Math.min(os.availableParallelism?.() ?? os.cpus().length, 8);
 const keepBest = (into, key, v) => {
   if (v !== undefined && !(into[key] <= v)) into[key] = v;
 };
@@ -165,9 +180,11 @@ for (let round = 0; round < rounds; round++) {
     if (!signals.has(n)) {
       signals.set(n, g.synthesize({ length: n, gamma: 1, q: 1, sigmaW2: 1, seed: 1 }));
       g.denoise(signals.get(n)); // warm-up: compiles the hot paths, grows the wasm memory once
+      await g.denoiseParallel(signals.get(n), undefined, { threads: THREADS }); // starts the workers
     }
     const x = signals.get(n);
     keepBest(row.wasm, 'denoise', best(() => g.denoise(x), repeat));
+    if (THREADS > 1) keepBest(row.threads, 'denoise', await bestAsync(() => g.denoiseParallel(x, undefined, { threads: THREADS }), repeat));
     keepBest(row.wasm, 'transform', best(() => g.waverec(g.wavedec(x), { length: n }), repeat));
     if (native) {
       const r = spawnSync(nativeBin, [String(n)], { encoding: 'utf8' });
@@ -232,6 +249,7 @@ if (args.has('--json')) {
     const p = r.pywt.denoise;
     table.push([r.label, 'native', ms(r.native.denoise), rate(r.n, r.native.denoise), ratio(r.native.denoise, p), ms(r.native.transform), gmadds(r.n, r.native.transform), ofPeak(r.n, r.native.transform), mem(r.native.extraBytes, r.n)]);
     table.push([r.label, 'wasm (Node)', ms(r.wasm.denoise), rate(r.n, r.wasm.denoise), ratio(r.wasm.denoise, p), ms(r.wasm.transform), gmadds(r.n, r.wasm.transform), ofPeak(r.n, r.wasm.transform), mem(r.wasm.extraBytes, r.n)]);
+    if (THREADS > 1) table.push([r.label, `wasm, ${THREADS} threads`, ms(r.threads.denoise), rate(r.n, r.threads.denoise), ratio(r.threads.denoise, p), '—', '—', '—', '—']);
     table.push([r.label, 'PyWavelets', ms(p), rate(r.n, p), p === undefined ? '—' : '1.00', ms(r.pywt.transform), gmadds(r.n, r.pywt.transform), ofPeak(r.n, r.pywt.transform), mem(r.pywt.extraBytes, r.n)]);
   }
   const w = head.map((h, j) => Math.max(h.length, ...table.map((t) => t[j].length)));
@@ -244,6 +262,7 @@ if (args.has('--json')) {
   const growth = rows.map((r) => (r.wasm.wasmGrowth === undefined ? null : `${r.label}: ${(r.wasm.wasmGrowth / (8 * r.n)).toFixed(2)}× the input`)).filter(Boolean);
   if (growth.length) console.log(`wasm memory grown by the call: ${growth.join(', ')} (the copy, reused as the output, + the packed bands).`);
   console.log('wasm has no FMA and 2-lane vectors: its ceiling is about 1/4 of the native peak above.');
+  if (THREADS > 1) console.log(`wasm, ${THREADS} threads: denoiseParallel (the package's worker threads, one segment each; the same result as denoise, in a SharedArrayBuffer).`);
   const copies = rows.filter((r) => r.wasm.copy).map((r) => `${r.label}: ${(r.wasm.copy * 1e3).toFixed(1)} ms`);
   let thp = null;
   try {
@@ -252,3 +271,4 @@ if (args.has('--json')) {
   if (thp) console.log(`transparent huge pages: ${thp} (numpy asks for them on large arrays; Node's ArrayBuffers do not).`);
   if (copies.length) console.log(`a new Float64Array copied from another once in fresh memory (the floor under the package's one output copy, mostly the page faults of its first touch) takes ${copies.join(', ')} here.`);
 }
+await g.closeWorkers();
