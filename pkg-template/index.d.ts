@@ -267,7 +267,8 @@ export interface ParallelOptions {
  * transformed with a margin on both sides, the model and thresholds are decided once on the
  * assembled bands, and each thread reconstructs its own samples. The result is `denoise`'s,
  * value for value; its `signal` is a `Float64Array` over a `SharedArrayBuffer`, which the
- * threads fill directly.
+ * threads fill directly (a few APIs refuse shared views, e.g. `TextDecoder.decode`;
+ * `Float64Array.from(result.signal)` is a plain copy).
  *
  * Each thread takes at least 65 536 samples (fewer threads run on shorter signals). What the
  * segments do not cover runs `denoise` itself (and resolves to a plain array): signals shorter
