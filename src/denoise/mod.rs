@@ -530,9 +530,14 @@ fn decide(
     if let Some(e) = model.as_mut() {
         unscale(e, p.k)?;
     }
-    let warnings = match &model {
-        Some(e) => e.warnings.clone(),
-        None => p.plan.warnings().to_vec(),
-    };
+    let warnings = decision_warnings(&model, p.plan.warnings());
     Ok((model, thresholds, warnings))
+}
+
+/// A decision's warnings: the model's (which include the transform's), else the transform's.
+fn decision_warnings(model: &Option<Estimate>, plan_warnings: &[String]) -> Vec<String> {
+    match model {
+        Some(e) => e.warnings.clone(),
+        None => plan_warnings.to_vec(),
+    }
 }

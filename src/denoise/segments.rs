@@ -34,7 +34,7 @@
 //! ([`Segment::forward`] returns `None`). The caller runs [`super::denoise`] for those.
 
 use super::prepared::{from_packed, inverse_thresholded};
-use super::{decide as decide_bands, fit_stats};
+use super::{decide as decide_bands, decision_warnings, fit_stats};
 use super::{BandStats, DenoiseOptions, Detrend, Estimate, Mode, Transform};
 use crate::dwt::Dwt;
 use crate::error::Result;
@@ -50,6 +50,8 @@ pub struct Layout {
     margin: usize,
     bounds: Vec<usize>,
     offsets: Vec<usize>,
+    /// The whole signal's transform warnings (those `denoise` reports without a model).
+    plan_warnings: Vec<String>,
     wavelet: Wavelet,
 }
 
@@ -63,8 +65,12 @@ impl Layout {
         let e = &o.estimate;
         let wavelet = Wavelet::new(&e.wavelet)?;
         // The same checks and errors as the pipeline's.
-        super::transform::Plan::new(&wavelet, n, e.level, e.transform, e.mode)?;
-        let offsets = Dwt::new(&wavelet, n, e.level)?.packed_offsets();
+        let plan = super::transform::Plan::new(&wavelet, n, e.level, e.transform, e.mode)?;
+        let super::transform::Plan::Periodic(dwt) = &plan else {
+            return Ok(None);
+        };
+        let offsets = dwt.packed_offsets();
+        let plan_warnings = plan.warnings().to_vec();
         let supported = parts >= 2
             && o.rule != Rule::Wiener
             && e.transform == Transform::Dwt
@@ -83,6 +89,7 @@ impl Layout {
             margin,
             bounds,
             offsets,
+            plan_warnings,
             wavelet,
         }))
     }
@@ -306,21 +313,13 @@ pub fn decide_from_stats(
             reason: "the statistics path covers the fractal, universal and level-mad rules, one entry per detail band".into(),
         });
     }
-    let wavelet = &layout.wavelet;
-    let plan = super::transform::Plan::new(
-        wavelet,
-        layout.n,
-        level,
-        o.estimate.transform,
-        o.estimate.mode,
-    )?;
     // k = 0 (Segment::forward declines data that need scaling): nothing to unscale.
     let model = if o.rule.needs_model() {
         Some(fit_stats(
             stats,
             &counts,
             layout.n,
-            plan.warnings(),
+            &layout.plan_warnings,
             &o.estimate,
         )?)
     } else {
@@ -329,10 +328,7 @@ pub fn decide_from_stats(
     let mads: Vec<f64> = stats.iter().map(|s| s.mad).collect();
     let thresholds = super::rules::from_mads(o.rule, &mads, level, layout.n, model.as_ref())
         .expect("a rule decides_from_stats covers");
-    let warnings = match &model {
-        Some(e) => e.warnings.clone(),
-        None => plan.warnings().to_vec(),
-    };
+    let warnings = decision_warnings(&model, &layout.plan_warnings);
     Ok(Decision {
         model,
         thresholds,
