@@ -11,8 +11,9 @@
 // needs beyond its input, measured in a fresh process per engine and size (peak resident set
 // minus the resident set just before the call; for wasm also the module's memory).
 //
-// A fourth row, when the machine has more than one core: the package's denoiseParallel (worker
-// threads, one segment each, the same result as denoise); time only.
+// Two more rows when the machine has more than one core: the Rust crate's denoise_parallel
+// (std threads) and the package's denoiseParallel (worker threads), one segment per thread,
+// the same result as denoise; time only.
 //
 // PyWavelets' pipeline: wavedec(x, 'db10', 'periodization', 5), pywt.threshold(soft) per
 // detail band, waverec. It fits no model; gyrowave's figure includes the maximum-likelihood fit.
@@ -112,7 +113,7 @@ const jsonLines = (out) =>
 // after the other, and each figure is the best over all rounds. On a shared machine the
 // speed drifts over seconds; taking turns keeps such a drift from landing on one engine only.
 const rounds = Number(argValue('--rounds') ?? 3);
-const rows = SIZES.map(([n, label]) => ({ n, label, repeat: n <= 2_000_000 ? 7 : 3, wasm: {}, threads: {}, native: {}, pywt: {} }));
+const rows = SIZES.map(([n, label]) => ({ n, label, repeat: n <= 2_000_000 ? 7 : 3, wasm: {}, threads: {}, native: {}, nativeThreads: {}, pywt: {} }));
 // denoiseParallel's threads: the machine's parallelism, at most 8 (the package's default).
 const THREADS = Math.min(os.availableParallelism?.() ?? os.cpus().length, 8);
 const keepBest = (into, key, v) => {
@@ -191,6 +192,10 @@ for (let round = 0; round < rounds; round++) {
       for (const j of jsonLines(r.stdout ?? '')) {
         keepBest(row.native, 'denoise', j.seconds);
         keepBest(row.native, 'transform', j.transformSeconds);
+        if (j.threads > 1) {
+          keepBest(row.nativeThreads, 'denoise', j.threadSeconds);
+          row.nativeThreads.count = j.threads;
+        }
       }
     }
     if (py) {
@@ -248,6 +253,7 @@ if (args.has('--json')) {
   for (const r of rows) {
     const p = r.pywt.denoise;
     table.push([r.label, 'native', ms(r.native.denoise), rate(r.n, r.native.denoise), ratio(r.native.denoise, p), ms(r.native.transform), gmadds(r.n, r.native.transform), ofPeak(r.n, r.native.transform), mem(r.native.extraBytes, r.n)]);
+    if (r.nativeThreads.count > 1) table.push([r.label, `native, ${r.nativeThreads.count} threads`, ms(r.nativeThreads.denoise), rate(r.n, r.nativeThreads.denoise), ratio(r.nativeThreads.denoise, p), '—', '—', '—', '—']);
     table.push([r.label, 'wasm (Node)', ms(r.wasm.denoise), rate(r.n, r.wasm.denoise), ratio(r.wasm.denoise, p), ms(r.wasm.transform), gmadds(r.n, r.wasm.transform), ofPeak(r.n, r.wasm.transform), mem(r.wasm.extraBytes, r.n)]);
     if (THREADS > 1) table.push([r.label, `wasm, ${THREADS} threads`, ms(r.threads.denoise), rate(r.n, r.threads.denoise), ratio(r.threads.denoise, p), '—', '—', '—', '—']);
     table.push([r.label, 'PyWavelets', ms(p), rate(r.n, p), p === undefined ? '—' : '1.00', ms(r.pywt.transform), gmadds(r.n, r.pywt.transform), ofPeak(r.n, r.pywt.transform), mem(r.pywt.extraBytes, r.n)]);
@@ -262,6 +268,7 @@ if (args.has('--json')) {
   const growth = rows.map((r) => (r.wasm.wasmGrowth === undefined ? null : `${r.label}: ${(r.wasm.wasmGrowth / (8 * r.n)).toFixed(2)}× the input`)).filter(Boolean);
   if (growth.length) console.log(`wasm memory grown by the call: ${growth.join(', ')} (the copy, reused as the output, + the packed bands).`);
   console.log('wasm has no FMA and 2-lane vectors: its ceiling is about 1/4 of the native peak above.');
+  if (rows.some((r) => r.nativeThreads.count > 1)) console.log('native, N threads: denoise_parallel (std threads, one segment each; the same result as denoise).');
   if (THREADS > 1) console.log(`wasm, ${THREADS} threads: denoiseParallel (the package's worker threads, one segment each; the same result as denoise, in a SharedArrayBuffer).`);
   const copies = rows.filter((r) => r.wasm.copy).map((r) => `${r.label}: ${(r.wasm.copy * 1e3).toFixed(1)} ms`);
   let thp = null;

@@ -1,8 +1,9 @@
 //! Native figures for `benches/node-bench.mjs` (`make bench`), one JSON line each:
 //!
-//! - `N...`: the seed pipeline (db10, J = 5, fractal soft `denoise`) and the transform alone
-//!   (packed decompose + reconstruct) on N samples, best of `repeat` wall-clock runs, timed
-//!   exactly as the Node bench times the package;
+//! - `N...`: the seed pipeline (db10, J = 5, fractal soft `denoise`), the same on the
+//!   machine's threads (`denoise_parallel`, one segment per thread, at most 8) and the
+//!   transform alone (packed decompose + reconstruct) on N samples, best of `repeat`
+//!   wall-clock runs, timed exactly as the Node bench times the package;
 //! - `--memory N`: one denoise of N samples in this fresh process, with the bytes the process
 //!   touched beyond the signal (peak resident set minus the resident set just before the call,
 //!   from /proc/self/status; Linux only);
@@ -11,6 +12,7 @@
 //!
 //! `cargo run --release --example denoise_throughput -- 1048576 7200000 --peak --memory 1048576`
 
+use gyrowave::denoise::threads::denoise_parallel;
 use gyrowave::denoise::{denoise, DenoiseOptions};
 use gyrowave::dwt::Dwt;
 use gyrowave::synth::{synthesize, SynthParams};
@@ -67,6 +69,10 @@ fn throughput(n: usize) {
     let t_denoise = best(repeat, || {
         std::hint::black_box(denoise(&x, &o).expect("denoise works on synthetic data"));
     });
+    let threads = std::thread::available_parallelism().map_or(1, |p| p.get().min(8));
+    let t_threads = best(repeat, || {
+        std::hint::black_box(denoise_parallel(&x, &o, threads).expect("denoise works"));
+    });
     let plan = Dwt::new(&Wavelet::new("db10").expect("db10"), n, 5).expect("plan");
     let t_transform = best(repeat, || {
         let mut buf = vec![0.0; plan.packed_len()];
@@ -78,7 +84,7 @@ fn throughput(n: usize) {
         std::hint::black_box(buf);
     });
     println!(
-        "{{\"n\":{n},\"seconds\":{t_denoise},\"transformSeconds\":{t_transform},\"repeat\":{repeat}}}"
+        "{{\"n\":{n},\"seconds\":{t_denoise},\"threadSeconds\":{t_threads},\"threads\":{threads},\"transformSeconds\":{t_transform},\"repeat\":{repeat}}}"
     );
 }
 

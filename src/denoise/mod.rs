@@ -32,6 +32,8 @@ mod prepared;
 mod preset;
 mod rules;
 pub mod segments;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod threads;
 mod transform;
 mod wiener;
 

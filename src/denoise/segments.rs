@@ -131,10 +131,13 @@ impl Layout {
     /// Part `i`'s segment copied out of the whole signal `x` (what a caller with the signal
     /// at hand passes to [`Segment::forward`]).
     pub fn segment_of(&self, x: &[f64], i: usize) -> Vec<f64> {
-        self.sources(i)
-            .into_iter()
-            .flat_map(|r| x[r].iter().copied())
-            .collect()
+        // A buffer with the huge-page advice: with 4 KiB pages, the page faults of threads
+        // filling their segments at once took longer than the forward levels.
+        let mut seg = crate::alloc::for_filling(self.segment_len(i));
+        for r in self.sources(i) {
+            seg.extend_from_slice(&x[r]);
+        }
+        seg
     }
 
     /// The length of the whole signal's packed bands ([`Dwt::packed_len`]: n, since n is a
