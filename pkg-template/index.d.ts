@@ -431,6 +431,12 @@ export interface ParsedLog {
    */
   rewrite(original: Uint8Array, replacements: Array<{ column: number; values: Signal }>): Uint8Array;
   /**
+   * {@link ParsedLog.rewrite} in pieces, for files too large to hold twice: push the
+   * original's chunks (any boundaries) and write out what each returns. Throws for the same
+   * replacements `rewrite` refuses.
+   */
+  rewriter(replacements: Array<{ column: number; values: Signal }>): LogRewriter;
+  /**
    * Options that make {@link readLog} read a file of this layout as this log was read:
    * delimiter, decimal mark, header, time and rate columns (by index), nothing detected. Use
    * them to read a rewritten file back exactly, whatever its new numbers would make detection
@@ -438,6 +444,20 @@ export interface ParsedLog {
    */
   pinnedOptions(): ReadOptions;
   /** Frees the WebAssembly memory now. */
+  free(): void;
+}
+
+/** The incremental form of {@link ParsedLog.rewrite}, from {@link ParsedLog.rewriter}. */
+export interface LogRewriter {
+  /**
+   * Feeds the next chunk of the original; returns the rewritten lines it completed (possibly
+   * none). Throws, with `line` and `column`, when the original does not match the log; the
+   * rewriter cannot be used after an error.
+   */
+  push(chunk: Uint8Array | ArrayBuffer): Uint8Array;
+  /** Ends the original; returns the rest. Throws when it had fewer data rows than the log. */
+  finish(): Uint8Array;
+  /** Frees the WebAssembly memory now (the replacement values it holds). */
   free(): void;
 }
 

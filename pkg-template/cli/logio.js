@@ -25,11 +25,40 @@ export function dataError(file, e) {
 }
 
 /**
- * Reads a log. Returns the parsed log (a ParsedLog from the wasm module) and, when `keep` is
- * set, the file's bytes (for the rewriter).
+ * A progress line on stderr for a pass over `size` bytes of `file` (`verb`: reading,
+ * writing): shown when asked, or on a terminal for files over 8 MB unless quiet. Returns
+ * `update(doneBytes, extra)` and `end()`.
+ */
+function progressLine(verb, file, size, how) {
+  const show = how.progress ?? (process.stderr.isTTY && size > PROGRESS_BYTES && !how.quiet);
+  const tty = process.stderr.isTTY;
+  let lastShown = -1;
+  return {
+    update(done, extra = '') {
+      if (!show) return;
+      const pct = size > 0 ? Math.min(100, Math.floor((100 * done) / size)) : 100;
+      if (pct >= lastShown + (tty ? 1 : 10) || (pct === 100 && lastShown < 100)) {
+        lastShown = pct;
+        const text = `${verb} ${basename(file)}: ${pct}% (${(done / 1e6).toFixed(1)} MB${extra})`;
+        process.stderr.write(tty ? `\r${text}` : `${text}\n`);
+      }
+    },
+    end() {
+      if (show && tty && lastShown >= 0) process.stderr.write('\n');
+    },
+  };
+}
+
+/** What identifies a file's contents between two reads: size, modification time, inode. */
+const identity = (st) => ({ size: st.size, mtimeMs: st.mtimeMs, ino: st.ino, dev: st.dev });
+const sameIdentity = (a, b) => a.size === b.size && a.mtimeMs === b.mtimeMs && a.ino === b.ino && a.dev === b.dev;
+
+/**
+ * Reads a log. Returns the parsed log (a ParsedLog from the wasm module), the file's size and
+ * its identity (for {@link rewriteLogFile}, which reads it again).
  * @param {string} file
  * @param {object} readOptions the ReadOptions of index.d.ts
- * @param {{ keep?: boolean, progress?: boolean, quiet?: boolean }} how
+ * @param {{ progress?: boolean, quiet?: boolean }} how
  */
 export function readLogFile(file, readOptions, how = {}) {
   let fd;
@@ -42,8 +71,7 @@ export function readLogFile(file, readOptions, how = {}) {
     const st = fstatSync(fd);
     if (st.isDirectory()) throw new DataError(file, 'is a directory, not a log file');
     const size = st.size;
-    const show = how.progress ?? (process.stderr.isTTY && size > PROGRESS_BYTES && !how.quiet);
-    const tty = process.stderr.isTTY;
+    const progress = progressLine('reading', file, size, how);
     let reader;
     try {
       reader = new LogReader(readOptions);
@@ -51,43 +79,88 @@ export function readLogFile(file, readOptions, how = {}) {
       throw new UsageError(e.message);
     }
     reader.sizeHint(size);
-    const chunks = [];
     const buf = Buffer.allocUnsafe(CHUNK);
     let done = 0;
-    let lastShown = -1;
     for (;;) {
       const n = readSync(fd, buf, 0, CHUNK, null);
       if (n === 0) break;
-      const chunk = buf.subarray(0, n);
       try {
-        reader.push(chunk);
+        reader.push(buf.subarray(0, n));
       } catch (e) {
         throw dataError(file, e);
       }
       if (reader.rowsRead > MAX_ROWS) {
         throw new DataError(file, `has more than ${MAX_ROWS} data rows (the most one call processes; read ${((done + n) / 1e6).toFixed(1)} of ${(size / 1e6).toFixed(1)} MB): split the log`);
       }
-      if (how.keep) chunks.push(Buffer.from(chunk));
       done += n;
-      if (show) {
-        const pct = size > 0 ? Math.min(100, Math.floor((100 * done) / size)) : 100;
-        if (pct >= lastShown + (tty ? 1 : 10) || (pct === 100 && lastShown < 100)) {
-          lastShown = pct;
-          const text = `reading ${basename(file)}: ${pct}% (${(done / 1e6).toFixed(1)} MB, ${reader.rowsRead} rows)`;
-          process.stderr.write(tty ? `\r${text}` : `${text}\n`);
-        }
-      }
+      progress.update(done, `, ${reader.rowsRead} rows`);
     }
-    if (show && tty) process.stderr.write('\n');
+    progress.end();
     let log;
     try {
       log = reader.finish();
     } catch (e) {
       throw dataError(file, e);
     }
-    return { log, bytes: how.keep ? Buffer.concat(chunks, done) : null, size };
+    return { log, size, identity: identity(st) };
   } finally {
     closeSync(fd);
+  }
+}
+
+/**
+ * Writes `file` (read into `log` by {@link readLogFile}, whose `identity` is given) to
+ * `output` with the `replacements` ({ column, values }) in place of those columns' numbers,
+ * every other byte unchanged, atomically. The original is read again in chunks and each
+ * chunk's rewritten lines are written at once, so neither file is ever whole in memory. The
+ * original must be unchanged since it was read (size, modification time and inode, checked
+ * before and after): otherwise a DataError, and `output` is not written. `how.beforeRename`
+ * is passed to {@link writeAtomicallyWith}; `how.progress` and `how.quiet` as for reading.
+ */
+export function rewriteLogFile(file, identityRead, log, replacements, output, how = {}) {
+  let rewriter;
+  try {
+    rewriter = log.rewriter(replacements);
+  } catch (e) {
+    throw dataError(file, e);
+  }
+  let fd;
+  try {
+    fd = openSync(file, 'r');
+  } catch (e) {
+    throw new DataError(file, `cannot open it again to rewrite it: ${e.message}`);
+  }
+  const changed = () => new DataError(file, 'changed while it was being processed; run again on a file that is not being written');
+  try {
+    if (!sameIdentity(identity(fstatSync(fd)), identityRead)) throw changed();
+    const progress = progressLine('writing', output, identityRead.size, how);
+    writeAtomicallyWith(output, (write) => {
+      const buf = Buffer.allocUnsafe(CHUNK);
+      let done = 0;
+      for (;;) {
+        const n = readSync(fd, buf, 0, CHUNK, done);
+        if (n === 0) break;
+        let out;
+        try {
+          out = rewriter.push(buf.subarray(0, n));
+        } catch (e) {
+          throw dataError(file, e);
+        }
+        write(out);
+        done += n;
+        progress.update(done);
+      }
+      try {
+        write(rewriter.finish());
+      } catch (e) {
+        throw dataError(file, e);
+      }
+      progress.end();
+      if (!sameIdentity(identity(fstatSync(fd)), identityRead) || done !== identityRead.size) throw changed();
+    }, how.beforeRename);
+  } finally {
+    closeSync(fd);
+    rewriter.free();
   }
 }
 
@@ -122,6 +195,17 @@ function sameFile(a, b) {
 
 /** Writes `bytes` to `output` atomically: a temporary file in the same folder, then rename. */
 export function writeAtomically(output, bytes) {
+  writeAtomicallyWith(output, (write) => write(bytes));
+}
+
+/**
+ * Writes `output` atomically from `fill(write)`, which calls `write(bytes)` for each piece in
+ * order: a temporary file in the same folder, synced, then renamed over `output`. When `fill`
+ * throws, the temporary file is removed and its error passes through (a DataError or
+ * UsageError as it is; any other as "cannot write"). `beforeRename()`, when given, runs just
+ * before the rename and may throw to keep `output` as it is.
+ */
+export function writeAtomicallyWith(output, fill, beforeRename) {
   let dir = dirname(resolve(output));
   try {
     dir = realpathSync(dir);
@@ -132,11 +216,14 @@ export function writeAtomically(output, bytes) {
   let fd;
   try {
     fd = openSync(tmp, 'wx', 0o644);
-    let off = 0;
-    while (off < bytes.length) off += writeSync(fd, bytes, off, Math.min(bytes.length - off, 1 << 24));
+    fill((bytes) => {
+      let off = 0;
+      while (off < bytes.length) off += writeSync(fd, bytes, off, Math.min(bytes.length - off, 1 << 24));
+    });
     fsyncSync(fd);
     closeSync(fd);
     fd = undefined;
+    beforeRename?.();
     renameSync(tmp, output);
   } catch (e) {
     if (fd !== undefined) closeSync(fd);
@@ -145,6 +232,7 @@ export function writeAtomically(output, bytes) {
     } catch {
       // already gone
     }
+    if (e instanceof DataError || e instanceof UsageError) throw e;
     throw new DataError(output, `cannot write: ${e.message}`);
   }
 }

@@ -27,8 +27,8 @@ export const readHelp = `Reading the log (CSV, TSV, semicolon or whitespace sepa
   --delimiter NAME         comma, semicolon, tab or whitespace (default: detected)
   --header, --no-header    the first row is (not) a header (default: detected)
   --decimal-comma          numbers are written 1,5 (default: detected)
-  --progress               report reading progress on stderr (default: when stderr is a
-                           terminal and the file is over 8 MB)
+  --progress               report reading (and writing) progress on stderr (default: when
+                           stderr is a terminal and the file is over 8 MB)
   -q, --quiet              no notes on stderr (warnings about sampling are still shown)`;
 
 export const modelSpec = {

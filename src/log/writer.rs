@@ -10,7 +10,7 @@ use crate::error::{Error, Result};
 
 /// Writes one line of the original, replacing cells of data rows.
 #[derive(Debug)]
-struct LineWriter<'a> {
+struct LineWriter<R> {
     delimiter: Delimiter,
     delims: &'static [u8],
     decimal_comma: bool,
@@ -18,10 +18,10 @@ struct LineWriter<'a> {
     total: usize,
     row: usize,
     /// (column, values), sorted by column.
-    repl: Vec<(usize, &'a [f64])>,
+    repl: Vec<(usize, R)>,
 }
 
-impl LineWriter<'_> {
+impl<R: AsRef<[f64]>> LineWriter<R> {
     fn line(&mut self, no: usize, content: &[u8], term: &[u8], out: &mut Vec<u8>) -> Result<()> {
         let (bom, body) = split_bom(no, content);
         let is_data = self.row < self.total
@@ -47,7 +47,7 @@ impl LineWriter<'_> {
             }
             out.extend_from_slice(&body[last..span.start]);
             let at = out.len();
-            write_number(out, self.repl[j].1[self.row], self.decimal_comma);
+            write_number(out, self.repl[j].1.as_ref()[self.row], self.decimal_comma);
             let sep = if self.decimal_comma { b',' } else { b'.' };
             if body[span.start..span.end].contains(&sep) {
                 keep_separator(out, at, sep);
@@ -111,13 +111,17 @@ fn keep_separator(out: &mut Vec<u8>, at: usize, sep: u8) {
 /// w.finish(&mut out).unwrap();
 /// assert_eq!(out, b"time,gx,note\n0,0.5,a\n1,-1.0,b\n");
 /// ```
+///
+/// The values are borrowed (`R = &[f64]`, [`LogRewriter::new`]) or owned (`R = Vec<f64>`,
+/// [`LogRewriter::from_owned`], for a rewriter that outlives its caller's buffers, as the
+/// npm package's).
 #[derive(Debug)]
-pub struct LogRewriter<'a> {
+pub struct LogRewriter<R> {
     splitter: LineSplitter,
-    writer: LineWriter<'a>,
+    writer: LineWriter<R>,
 }
 
-impl<'a> LogRewriter<'a> {
+impl<'a> LogRewriter<&'a [f64]> {
     /// A rewriter of the file `log` was read from, replacing column `c`'s cells (an index into
     /// `log.header`) by `values` for every `(c, values)`.
     ///
@@ -125,10 +129,21 @@ impl<'a> LogRewriter<'a> {
     /// [`Error::InvalidParameter`] for a column index out of range or given twice,
     /// [`Error::LengthMismatch`] when `values` does not have `log.rows` values,
     /// [`Error::NonFinite`] for a NaN or infinite value (index = row).
-    pub fn new(log: &Log, replacements: &[(usize, &'a [f64])]) -> Result<LogRewriter<'a>> {
-        let mut repl: Vec<(usize, &'a [f64])> = replacements.to_vec();
+    pub fn new(log: &Log, replacements: &[(usize, &'a [f64])]) -> Result<Self> {
+        LogRewriter::from_owned(log, replacements.to_vec())
+    }
+}
+
+impl<R: AsRef<[f64]>> LogRewriter<R> {
+    /// [`LogRewriter::new`] taking the `(column, values)` pairs by value.
+    ///
+    /// # Errors
+    /// As [`LogRewriter::new`].
+    pub fn from_owned(log: &Log, replacements: Vec<(usize, R)>) -> Result<Self> {
+        let mut repl = replacements;
         repl.sort_by_key(|r| r.0);
-        for (k, &(c, v)) in repl.iter().enumerate() {
+        for (k, (c, v)) in repl.iter().enumerate() {
+            let (c, v) = (*c, v.as_ref());
             if c >= log.header.len() {
                 return Err(Error::InvalidParameter {
                     name: "column",

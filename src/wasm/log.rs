@@ -360,6 +360,59 @@ impl ParsedLog {
         let out = log::rewrite_columns(&original, &self.log, &refs).map_err(log_err)?;
         Ok(Uint8Array::from(&out[..]))
     }
+
+    /// [`ParsedLog::rewrite`] in pieces: a rewriter that takes the original in chunks and
+    /// returns the rewritten bytes of each as its lines complete, so that neither the whole
+    /// original nor the whole output is ever in WebAssembly memory.
+    pub fn rewriter(&self, replacements: JsValue) -> LogResult<JsLogRewriter> {
+        let list = replacement_list(&replacements)?;
+        Ok(JsLogRewriter {
+            inner: Some(log::LogRewriter::from_owned(&self.log, list).map_err(log_err)?),
+            out: Vec::new(),
+        })
+    }
+}
+
+/// The incremental rewriter of [`ParsedLog::rewriter`]: `push` the original's chunks (any
+/// boundaries), then `finish`; each returns the bytes that are complete.
+#[wasm_bindgen(js_name = LogRewriter)]
+pub struct JsLogRewriter {
+    inner: Option<log::LogRewriter<Vec<f64>>>,
+    /// The output of one call, reused.
+    out: Vec<u8>,
+}
+
+#[wasm_bindgen(js_class = LogRewriter)]
+impl JsLogRewriter {
+    /// Feeds the next chunk of the original; returns the rewritten lines it completed. After
+    /// an error the rewriter cannot be used.
+    pub fn push(&mut self, chunk: JsValue) -> LogResult<Uint8Array> {
+        let b = bytes(&chunk, "the chunk")?;
+        let w = self
+            .inner
+            .as_mut()
+            .ok_or_else(|| js_error("this LogRewriter has finished or failed; make a new one"))?;
+        self.out.clear();
+        if let Err(e) = w.push(&b, &mut self.out) {
+            self.inner = None;
+            return Err(log_err(e));
+        }
+        Ok(Uint8Array::from(&self.out[..]))
+    }
+
+    /// Ends the original; returns the rest. Throws when the original has fewer data rows than
+    /// the log. The rewriter cannot be used afterwards.
+    pub fn finish(&mut self) -> LogResult<Uint8Array> {
+        let w = self
+            .inner
+            .take()
+            .ok_or_else(|| js_error("this LogRewriter has finished or failed; make a new one"))?;
+        self.out.clear();
+        w.finish(&mut self.out).map_err(log_err)?;
+        let out = Uint8Array::from(&self.out[..]);
+        self.out = Vec::new();
+        Ok(out)
+    }
 }
 
 fn replacement_list(v: &JsValue) -> LogResult<Vec<(usize, Vec<f64>)>> {

@@ -5,7 +5,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
-import { mkdtempSync, mkdirSync, readFileSync, writeFileSync, readdirSync, copyFileSync, existsSync, symlinkSync, linkSync } from 'node:fs';
+import { mkdtempSync, mkdirSync, readFileSync, writeFileSync, readdirSync, copyFileSync, existsSync, symlinkSync, linkSync, utimesSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { repo } from './helpers.mjs';
@@ -103,4 +103,43 @@ test('NaN, Inf and 1e300-scale cells: an error naming file, line and column, or 
   assert.equal(b.code, 1, b.err);
   assert.match(b.err, /1e300/);
   assert.ok(!existsSync(join(work, 'big-out.csv')));
+});
+
+// The CLI's own file module (not a package export): from the installed package's folder.
+const logio = () => import(new URL('./cli/logio.js', import.meta.resolve('gyrowave')));
+
+test('a log that changes between its read and its rewrite is not written', async () => {
+  const { readLogFile, rewriteLogFile } = await logio();
+  const { DataError } = await import(new URL('./cli/errors.js', import.meta.resolve('gyrowave')));
+  const changes = [
+    // A row appended (the size changes).
+    (p) => writeFileSync(p, `${readFileSync(p, 'utf8')}5.12,0.1,0.2,0.3\n`),
+    // One digit changed in place (same size, a later modification time).
+    (p) => {
+      const t = readFileSync(p, 'utf8');
+      const i = t.lastIndexOf('1');
+      writeFileSync(p, `${t.slice(0, i)}2${t.slice(i + 1)}`);
+      utimesSync(p, new Date(), new Date(Date.now() + 5000));
+    },
+  ];
+  for (const [k, change] of changes.entries()) {
+    const p = join(work, `moving-${k}.csv`);
+    copyFileSync(fx('gyro3.csv'), p);
+    const { log, identity } = readLogFile(p, {}, { quiet: true });
+    const replacements = log.rateColumns.map((column, j) => ({ column, values: log.rateValues(j) }));
+    change(p);
+    const out = join(work, `moving-${k}-out.csv`);
+    assert.throws(
+      () => rewriteLogFile(p, identity, log, replacements, out, { quiet: true }),
+      (e) => e instanceof DataError && /changed while it was being processed/.test(e.message),
+    );
+    assert.ok(!existsSync(out), 'no output');
+    assert.deepEqual(leftovers(), [], 'no temporary file');
+    // Unchanged, the same call writes the file, equal to the whole-buffer rewrite.
+    copyFileSync(fx('gyro3.csv'), p);
+    const again = readLogFile(p, {}, { quiet: true });
+    const repl = again.log.rateColumns.map((column, j) => ({ column, values: again.log.rateValues(j).map((v) => v * 2) }));
+    rewriteLogFile(p, again.identity, again.log, repl, out, { quiet: true });
+    assert.deepEqual(readFileSync(out), Buffer.from(again.log.rewrite(readFileSync(p), repl)));
+  }
 });

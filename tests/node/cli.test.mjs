@@ -7,7 +7,7 @@ import { mkdtempSync, readFileSync, writeFileSync, readdirSync, copyFileSync, ex
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { estimateNoise, denoise, synthesize, readLog, version } from 'gyrowave';
-import { repo } from './helpers.mjs';
+import { repo, throwsJsError } from './helpers.mjs';
 
 const bin = process.env.GYROWAVE_BIN;
 const fixtures = join(repo, 'tests/data/cli');
@@ -246,4 +246,42 @@ test('rewrite keeps decimal marks, and pinnedOptions reads a rewritten file as t
   const pinned = readLog(back, first.pinnedOptions());
   assert.deepEqual([...pinned.rateValues(0)], [...values]);
   assert.deepEqual(first.pinnedOptions(), { delimiter: 'whitespace', decimalComma: true, hasHeader: false, noTimeColumn: true, columns: [0] });
+});
+
+test('ParsedLog.rewriter in chunks of any size gives rewrite\'s bytes, and refuses what rewrite refuses', () => {
+  const files = ['gyro3.csv', 'crlf-tab.tsv', 'gaps.csv', 'noheader.txt', 'status.csv', 'short.csv'];
+  let compared = 0;
+  for (const name of files) {
+    const bytes = readFileSync(fx(name));
+    const log = readLog(bytes);
+    const repl = log.rateColumns.map((column, k) => ({ column, values: log.rateValues(k).map((v, i) => v * 3 - i * 1e-3) }));
+    const whole = Buffer.from(log.rewrite(bytes, repl));
+    for (const size of [1, 7, 64, 4096, bytes.length + 1]) {
+      const w = log.rewriter(repl);
+      const parts = [];
+      for (let at = 0; at < bytes.length; at += size) parts.push(w.push(bytes.subarray(at, at + size)));
+      parts.push(w.finish());
+      assert.deepEqual(Buffer.concat(parts), whole, `${name}, chunks of ${size}`);
+      compared++;
+      throwsJsError(() => w.push(bytes), /has finished or failed/);
+    }
+  }
+  assert.equal(compared, files.length * 5);
+  // A different file: an error with its line, and the rewriter is spent.
+  const log = readLog(readFileSync(fx('gyro3.csv')));
+  const repl = log.rateColumns.map((column, k) => ({ column, values: log.rateValues(k) }));
+  const w = log.rewriter(repl);
+  const other = new TextEncoder().encode('# synthetic static gyro log, deg/s, 100 Hz\ntime_s,gyro_x_dps,gyro_y_dps,gyro_z_dps\n0.00,0.1\n');
+  const e = throwsJsError(() => w.push(other), /fewer fields than when the log was read/);
+  assert.equal(e.line, 3);
+  throwsJsError(() => w.finish(), /has finished or failed/);
+  // A file that ends early: finish says so.
+  const early = log.rewriter(repl);
+  const g = readFileSync(fx('gyro3.csv'));
+  early.push(g.subarray(0, g.lastIndexOf(10, 200) + 1));
+  throwsJsError(() => early.finish(), /data rows of the original file/);
+  // The replacements rewrite refuses.
+  throwsJsError(() => log.rewriter([{ column: 99, values: log.rateValues(0) }]), /out of range/);
+  throwsJsError(() => log.rewriter([{ column: 1, values: [1, 2] }]), /expected|rows|values/);
+  throwsJsError(() => log.rewriter('nope'), /must be an array/);
 });

@@ -190,6 +190,21 @@ test('LogReader methods: hostile chunks, use after finish, and free', () => {
     if (k === 'constructor' || k === 'free') continue;
     for (const a of hostile.slice(0, 12)) assertSurvives(`ParsedLog.${k}`, () => (typeof log[k] === 'function' ? log[k](a()) : log[k]));
   }
+  // The rewriter of a fresh log (the loop above also ran wasm-bindgen's internal
+  // __destroy_into_raw on that one): hostile chunks (each rejected with an Error, or a chunk
+  // that fails as a different file, which spends it), use after finish, free.
+  const fresh = g.readLog(csv);
+  const repl = fresh.rateColumns.map((column, k) => ({ column, values: fresh.rateValues(k) }));
+  for (const a of hostile) {
+    const w = fresh.rewriter(repl);
+    assertSurvives(`LogRewriter.push(${String(a).slice(6, 40)})`, () => w.push(a()));
+    assertSurvives('LogRewriter.finish', () => w.finish());
+    assertSurvives('LogRewriter.push after finish', () => w.push(csv));
+    w.free();
+  }
+  const w = fresh.rewriter(repl);
+  assert.ok(w.push(csv) instanceof Uint8Array);
+  assert.ok(w.finish() instanceof Uint8Array);
   r.free();
   valid.LogReader();
 });

@@ -111,11 +111,22 @@ export function release(log) {
 
 /**
  * The original file with the given columns' numbers replaced (index → values), every other
- * byte unchanged (header, time column, comments, line endings), as Blob parts.
+ * byte unchanged (header, time column, comments, line endings), as Blob parts: the package's
+ * rewriter in 1 MiB chunks, so that neither the original nor the output is ever whole in
+ * WebAssembly memory.
  */
 export function rewriteColumns(log, replacements) {
   const list = [...replacements].map(([column, values]) => ({ column, values }));
-  return [log._native.rewrite(log._bytes, list)];
+  const w = log._native.rewriter(list);
+  const bytes = log._bytes;
+  const parts = [];
+  try {
+    for (let at = 0; at < bytes.length; at += 1 << 20) parts.push(w.push(bytes.subarray(at, at + (1 << 20))));
+    parts.push(w.finish());
+  } finally {
+    w.free();
+  }
+  return parts;
 }
 
 /** A plain CSV (header row + one row per sample) as bytes. */

@@ -4,7 +4,7 @@ import { denoise } from '../../node.js';
 import { parse, choice } from '../args.js';
 import { UsageError } from '../errors.js';
 import { readSpec, readHelp, modelSpec, modelHelp, readOptions, modelOptions, sampleRate, logFileArg } from '../options.js';
-import { readLogFile, fileSamplingReport, dataError, checkOutput, writeAtomically } from '../logio.js';
+import { readLogFile, fileSamplingReport, dataError, checkOutput, rewriteLogFile } from '../logio.js';
 import { num } from '../format.js';
 import { checkWavelet, note, warn } from '../common.js';
 import { unitHelp, unitOption, requireRate, allanOf, termsTable } from '../allanfmt.js';
@@ -68,7 +68,7 @@ export function run(argv) {
   if (v.json && !v.allan) throw new UsageError('--json is used with --allan only (denoise writes OUT)', 'denoise');
   checkOutput('denoise', v.output, { input: file, force: v.force });
 
-  const { log, bytes } = readLogFile(file, ro, { keep: true, progress: v.progress, quiet: v.quiet });
+  const { log, identity } = readLogFile(file, ro, { progress: v.progress, quiet: v.quiet });
   const report = fileSamplingReport(file, log, rate);
   for (const w of [...log.warnings, ...report.warnings]) warn(w);
   const fs = v.allan ? requireRate('denoise', report, '--allan') : undefined;
@@ -94,15 +94,13 @@ export function run(argv) {
     for (const w of d.warnings) warn(`${header[col]}: ${w}`);
     return { column: col, values: d.signal };
   });
-  let out;
-  try {
-    out = log.rewrite(bytes, replacements);
-  } catch (e) {
-    throw dataError(file, e);
-  }
-  // The file may have appeared while we worked: check again just before the rename.
-  checkOutput('denoise', v.output, { input: file, force: v.force });
-  writeAtomically(v.output, out);
+  // The original is read again in chunks and rewritten as it goes. OUT may have appeared
+  // while we worked: it is checked again just before the rename.
+  rewriteLogFile(file, identity, log, replacements, v.output, {
+    progress: v.progress,
+    quiet: v.quiet,
+    beforeRename: () => checkOutput('denoise', v.output, { input: file, force: v.force }),
+  });
   if (v.allan) {
     if (v.json) {
       process.stdout.write(JSON.stringify({ file, output: v.output, rows: log.rows, sampleRate: fs, unit, axes }, null, 2) + '\n');
