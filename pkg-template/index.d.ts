@@ -418,6 +418,12 @@ export interface ParsedLog {
   readonly warnings: string[];
   /** How the file was read. */
   readonly dialect: Dialect;
+  /**
+   * Frees the time and rate values in WebAssembly memory, keeping what `rewrite`,
+   * `rewriter` and the other getters need: for long logs, once the values are copied out.
+   * `timeValues`, `rateValues` and `sampling` throw afterwards.
+   */
+  dropValues(): void;
   /** The time column as written (× `timeScale` for seconds), `undefined` without one. */
   timeValues(): Float64Array | undefined;
   /** The values of rate column k, k = 0 .. rateColumns.length − 1. */

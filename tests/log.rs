@@ -1430,3 +1430,32 @@ fn random_decimal_texts_read_exactly_as_str_parse() {
         );
     }
 }
+
+/// Without a size hint the columns grow by an eighth of their length at a time, not by
+/// doubling (a doubling at tens of millions of rows asks a wasm32 module for gigabytes it may
+/// not have): the capacity stays within an eighth of the length plus one chunk's room.
+#[test]
+fn columns_grow_by_an_eighth_not_by_doubling() {
+    let rows = 1_500_000;
+    let mut text = String::from("t,gx\n");
+    for i in 0..rows {
+        text.push_str(&format!("{i},{}\n", i % 7));
+    }
+    let chunk = 1 << 16;
+    let mut r = LogReader::new(ReadOptions::default()).unwrap();
+    for c in text.as_bytes().chunks(chunk) {
+        r.push(c).unwrap();
+    }
+    let log = r.finish().unwrap();
+    assert_eq!(log.rows, rows);
+    for v in log.rates.iter().chain(log.time.iter()) {
+        assert_eq!(v.len(), rows);
+        let room = v.capacity() - v.len();
+        assert!(
+            room <= rows / 8 + chunk / 2 + 1,
+            "capacity {} for {} values",
+            v.capacity(),
+            rows
+        );
+    }
+}

@@ -8,11 +8,12 @@ import { samplingReport } from './format.js';
 
 const CHUNK = 1 << 20;
 const PROGRESS_BYTES = 8 << 20;
-// The most rows the CLI reads: the reader holds every column of the log in WebAssembly memory
-// (8 bytes per cell), so this is kept below the 2^28 samples one call takes (MAX_SAMPLES of
-// src/wasm/convert.rs). A longer log is refused as soon as its reader passes this many rows,
-// before the rest is read. The variable lets the tests try the refusal on a small file.
-const MAX_ROWS = Number(process.env.GYROWAVE_MAX_ROWS) > 0 ? Number(process.env.GYROWAVE_MAX_ROWS) : 2 ** 25;
+// The most rows the CLI reads: 2^28, the most samples one call takes (MAX_SAMPLES of
+// src/wasm/convert.rs). The reader holds the time and rate columns in WebAssembly memory
+// (8 bytes per cell, at most 4 GiB in all) and says so when it cannot grow them. A longer log
+// is refused as soon as its reader passes this many rows, before the rest is read. The
+// variable lets the tests try the refusal on a small file.
+const MAX_ROWS = Number(process.env.GYROWAVE_MAX_ROWS) > 0 ? Number(process.env.GYROWAVE_MAX_ROWS) : 2 ** 28;
 
 /** A wasm error as a DataError for `file`, with the line number the Rust reader gives. */
 export function dataError(file, e) {
@@ -162,6 +163,18 @@ export function rewriteLogFile(file, identityRead, log, replacements, output, ho
     closeSync(fd);
     rewriter.free();
   }
+}
+
+/**
+ * The rate columns' values copied out of `log` (one Float64Array each, `rateColumns` order),
+ * after which the log frees them in WebAssembly memory (`dropValues`): on a long log the
+ * module's memory is needed for the calls that follow (a wasm32 module has 4 GiB). Take the
+ * sampling report first.
+ */
+export function takeRateColumns(log) {
+  const columns = log.rateColumns.map((col, k) => log.rateValues(k));
+  log.dropValues();
+  return columns;
 }
 
 /**

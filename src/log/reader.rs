@@ -153,6 +153,34 @@ impl RowSink {
         true
     }
 
+    /// Room for `rows` more values in every column. A long column grows by an eighth of its
+    /// length (at least `rows`), not by doubling: at tens of millions of rows a doubling would
+    /// ask for far more memory than the few percent needed (a wasm32 module has 4 GiB).
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] (`log`) when the memory cannot be had.
+    fn make_room(&mut self, rows: usize) -> Result<()> {
+        let columns = self.values.len();
+        for v in &mut self.values {
+            if v.capacity() - v.len() >= rows {
+                continue;
+            }
+            if v.try_reserve_exact(rows.max(v.len() / 8)).is_err()
+                && v.try_reserve_exact(rows).is_err()
+            {
+                let mib = (v.len() * columns * 8) >> 20;
+                return Err(Error::InvalidParameter {
+                    name: "log",
+                    reason: format!(
+                        "its {columns} columns read so far ({} rows, {mib} MiB) need more memory than can be had: read fewer columns, or split the log",
+                        v.len()
+                    ),
+                });
+            }
+        }
+        Ok(())
+    }
+
     fn reserve(&mut self, rows: usize) {
         // A hint only: a size that cannot be reserved (a bogus or huge `size_hint`) is ignored
         // rather than aborting on "capacity overflow" or an allocation failure.
@@ -420,9 +448,11 @@ impl LogReader {
         let per_row = (self.bytes as f64 / rows).max(2.0);
         // f64 → usize saturates, also on 32-bit targets.
         let est = (total as f64 / per_row * 1.02 + 16.0).min(total as f64 / 2.0 + 16.0);
-        // At most 2^25 rows ahead (the most one wasm call takes): a bogus hint must not
-        // reserve gigabytes; a longer log still grows its columns as it is read.
-        p.sink.reserve((est as usize).min(1 << 25));
+        // At most 2^28 rows (the most one wasm call takes) and 3 GiB of columns in all; the
+        // reservation is a hint (`try_reserve`): what cannot be had is left to the growth.
+        let columns = p.sink.values.len().max(1) as f64;
+        let cap = (2f64.powi(28)).min(3.0 * 2f64.powi(30) / 8.0 / columns);
+        p.sink.reserve(est.min(cap) as usize);
     }
 
     /// Feeds the next chunk of the file.
@@ -444,7 +474,11 @@ impl LogReader {
 
     fn push_inner(&mut self, chunk: &[u8]) -> Result<()> {
         match &mut self.state {
-            State::Parsing(p) => p.push(chunk),
+            State::Parsing(p) => {
+                // A row takes at least two bytes, and one line may be carried over.
+                p.sink.make_room(chunk.len() / 2 + 1)?;
+                p.push(chunk)
+            }
             State::Sniffing { buf, scan } => {
                 if buf.is_empty() {
                     // Sniff straight from the chunk when it holds the whole sample.

@@ -201,6 +201,7 @@ impl JsLogReader {
             .ok_or_else(|| js_error("this LogReader has finished already"))?;
         Ok(ParsedLog {
             log: r.finish().map_err(log_err)?,
+            dropped: false,
         })
     }
 }
@@ -212,6 +213,7 @@ pub fn read_log(data: JsValue, opts: JsValue) -> LogResult<ParsedLog> {
     let b = bytes(&data, "the log")?;
     Ok(ParsedLog {
         log: log::read_log(&b, &o).map_err(log_err)?,
+        dropped: false,
     })
 }
 
@@ -219,6 +221,8 @@ pub fn read_log(data: JsValue, opts: JsValue) -> LogResult<ParsedLog> {
 #[wasm_bindgen]
 pub struct ParsedLog {
     log: Log,
+    /// The values were freed (`dropValues`).
+    dropped: bool,
 }
 
 #[wasm_bindgen]
@@ -291,15 +295,37 @@ impl ParsedLog {
         Ok(obj.into())
     }
 
+    /// Frees the time and rate values in WebAssembly memory, keeping the rest (header, rows,
+    /// dialect, warnings): what `rewriter` and `rewrite` need. For long logs, once the values
+    /// have been copied out, so that the module's memory serves the next calls. `timeValues`,
+    /// `rateValues` and `sampling` throw afterwards.
+    #[wasm_bindgen(js_name = dropValues)]
+    pub fn drop_values(&mut self) {
+        self.log.time = self.log.time.as_ref().map(|_| Vec::new());
+        self.log.rates = Vec::new();
+        self.dropped = true;
+    }
+
+    fn values_kept(&self) -> Result<(), JsError> {
+        if self.dropped {
+            return Err(JsError::new(
+                "this log's values were freed (dropValues): read the log again for them",
+            ));
+        }
+        Ok(())
+    }
+
     /// The time column's values as written (× `timeScale` for seconds), `undefined` without one.
     #[wasm_bindgen(js_name = timeValues)]
-    pub fn time_values(&self) -> Option<js_sys::Float64Array> {
-        self.log.time.as_deref().map(f64_array)
+    pub fn time_values(&self) -> Result<Option<js_sys::Float64Array>, JsError> {
+        self.values_kept()?;
+        Ok(self.log.time.as_deref().map(f64_array))
     }
 
     /// The values of rate column k (k indexes `rateColumns`).
     #[wasm_bindgen(js_name = rateValues)]
     pub fn rate_values(&self, k: u32) -> Result<js_sys::Float64Array, JsError> {
+        self.values_kept()?;
         self.log
             .rates
             .get(k as usize)
@@ -314,6 +340,7 @@ impl ParsedLog {
 
     /// Sampling of the time column in seconds, `null` without a time column.
     pub fn sampling(&self) -> LogResult<JsValue> {
+        self.values_kept().map_err(JsValue::from)?;
         match self.log.sampling().map_err(log_err)? {
             None => Ok(JsValue::NULL),
             Some(s) => to_js(&JsSampling::from(s)).map_err(from_js_err),

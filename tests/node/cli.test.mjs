@@ -285,3 +285,19 @@ test('ParsedLog.rewriter in chunks of any size gives rewrite\'s bytes, and refus
   throwsJsError(() => log.rewriter([{ column: 1, values: [1, 2] }]), /expected|rows|values/);
   throwsJsError(() => log.rewriter('nope'), /must be an array/);
 });
+
+test('ParsedLog.dropValues frees the values and keeps what the rewriters need', () => {
+  const bytes = readFileSync(fx('gyro3.csv'));
+  const log = readLog(bytes);
+  const repl = log.rateColumns.map((column, k) => ({ column, values: log.rateValues(k).map((v) => -v) }));
+  const before = { header: log.header, rows: log.rows, rateColumns: log.rateColumns, dialect: log.dialect, pinned: log.pinnedOptions() };
+  const whole = Buffer.from(log.rewrite(bytes, repl));
+  log.dropValues();
+  for (const f of [() => log.rateValues(0), () => log.timeValues(), () => log.sampling()]) throwsJsError(f, /values were freed \(dropValues\)/);
+  assert.deepEqual({ header: log.header, rows: log.rows, rateColumns: log.rateColumns, dialect: log.dialect, pinned: log.pinnedOptions() }, before);
+  assert.deepEqual(Buffer.from(log.rewrite(bytes, repl)), whole);
+  const w = log.rewriter(repl);
+  assert.deepEqual(Buffer.concat([w.push(bytes), w.finish()]), whole);
+  log.dropValues(); // twice: nothing more to free
+  assert.equal(log.rows, before.rows);
+});

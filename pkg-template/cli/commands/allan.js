@@ -2,7 +2,7 @@
 import { estimateNoise } from '../../node.js';
 import { parse } from '../args.js';
 import { readSpec, readHelp, readOptions, sampleRate, logFileArg } from '../options.js';
-import { readLogFile, fileSamplingReport, dataError } from '../logio.js';
+import { readLogFile, fileSamplingReport, dataError, takeRateColumns } from '../logio.js';
 import { num } from '../format.js';
 import { note, warn } from '../common.js';
 import { unitHelp, unitOption, tausOption, requireRate, allanOf, adevTable, termsTable } from '../allanfmt.js';
@@ -51,8 +51,9 @@ export function run(argv) {
   const report = fileSamplingReport(file, log, given);
   const fs = requireRate('allan', report, 'allan');
   const header = log.header;
+  const columns = takeRateColumns(log);
   const axes = log.rateColumns.map((col, k) => {
-    const x = log.rateValues(k);
+    const x = columns[k];
     let r;
     try {
       r = allanOf(x, fs, unit, taus);

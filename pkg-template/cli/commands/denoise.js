@@ -4,7 +4,7 @@ import { denoise } from '../../node.js';
 import { parse, choice } from '../args.js';
 import { UsageError } from '../errors.js';
 import { readSpec, readHelp, modelSpec, modelHelp, readOptions, modelOptions, sampleRate, logFileArg } from '../options.js';
-import { readLogFile, fileSamplingReport, dataError, checkOutput, rewriteLogFile } from '../logio.js';
+import { readLogFile, fileSamplingReport, dataError, checkOutput, rewriteLogFile, takeRateColumns } from '../logio.js';
 import { num } from '../format.js';
 import { checkWavelet, note, warn } from '../common.js';
 import { unitHelp, unitOption, requireRate, allanOf, termsTable } from '../allanfmt.js';
@@ -74,10 +74,12 @@ export function run(argv) {
   const fs = v.allan ? requireRate('denoise', report, '--allan') : undefined;
   const header = log.header;
   const axes = [];
+  const columns = takeRateColumns(log);
   const replacements = log.rateColumns.map((col, k) => {
     let d;
+    const x = columns[k];
+    columns[k] = null;
     try {
-      const x = log.rateValues(k);
       d = denoise(x, v.allan ? { ...opts, sampleRate: fs, unit } : opts);
       if (v.allan) {
         const before = allanOf(x, fs, unit);

@@ -3,7 +3,7 @@ import { estimateNoise } from '../../node.js';
 import { parse } from '../args.js';
 import { UsageError } from '../errors.js';
 import { readSpec, readHelp, modelSpec, modelHelp, readOptions, modelOptions, sampleRate, logFileArg } from '../options.js';
-import { readLogFile, fileSamplingReport, dataError } from '../logio.js';
+import { readLogFile, fileSamplingReport, dataError, takeRateColumns } from '../logio.js';
 import { num, table } from '../format.js';
 import { checkWavelet, note, warn } from '../common.js';
 import { unitHelp, unitOption, requireRate, allanOf, termsTable } from '../allanfmt.js';
@@ -53,11 +53,12 @@ export function run(argv) {
   const report = fileSamplingReport(file, log, rate);
   const fs = v.allan ? requireRate('estimate', report, '--allan') : undefined;
   const header = log.header;
+  const columns = takeRateColumns(log);
   const axes = log.rateColumns.map((col, k) => {
     let estimate;
     let extra = {};
     try {
-      const x = log.rateValues(k);
+      const x = columns[k];
       estimate = estimateNoise(x, v.allan ? { ...mo, sampleRate: fs, unit } : mo);
       if (v.allan) extra = allanOf(x, fs, unit);
     } catch (e) {
