@@ -6,7 +6,10 @@
 //! own pieces of the whole signal's packed bands; then, for the rules that decide from each
 //! band's MAD and Σ d², the threads compute the statistics of the bands
 //! [`Layout::stats_bands`] deals them (the other rules decide on the calling thread); last,
-//! each reconstructs its segment and copies its owned samples into the output.
+//! each reconstructs its segment and copies its owned samples into the output, which on the
+//! statistics path is the assembled bands' buffer, free by then (a fresh buffer costs its
+//! page faults: without the reuse the two threads were no faster than one on the 2-core
+//! machine of the README's table).
 
 use super::segments::{decide, decide_from_stats, Decision, Layout, Segment};
 use super::{denoise, BandStats, DenoiseOptions, Denoised};
@@ -40,17 +43,19 @@ pub fn denoise_parallel(x: &[f64], o: &DenoiseOptions, threads: usize) -> Result
     let Some((segments, bands)) = forward(&layout, x)? else {
         return denoise(x, o);
     };
-    let decision = if Layout::decides_from_stats(o) {
-        decide_from_stats(&layout, &band_stats(&layout, &bands), o)?
+    // The stats path leaves the assembled bands free: they become the output buffer.
+    let (decision, out) = if Layout::decides_from_stats(o) {
+        let stats = band_stats(&layout, &bands);
+        (decide_from_stats(&layout, &stats, o)?, bands)
     } else {
-        decide(&layout, bands, o)?
+        (decide(&layout, bands, o)?, crate::alloc::zeroed(x.len()))
     };
     let Decision {
         model,
         thresholds,
         warnings,
     } = decision;
-    let signal = reconstruct(&layout, segments, o, &thresholds);
+    let signal = reconstruct(&layout, segments, o, &thresholds, out);
     Ok(Denoised {
         signal,
         model,
@@ -143,15 +148,15 @@ fn band_stats(layout: &Layout, bands: &[f64]) -> Vec<BandStats> {
     stats.into_iter().map(|(_, s)| s).collect()
 }
 
-/// Step 3 on one thread per part: each segment's owned samples into the output.
+/// Step 3 on one thread per part: each segment's owned samples into `out` (n values, each
+/// overwritten).
 fn reconstruct(
     layout: &Layout,
     segments: Vec<Segment>,
     o: &DenoiseOptions,
     thresholds: &[f64],
+    mut out: Vec<f64>,
 ) -> Vec<f64> {
-    let n = layout.packed_len();
-    let mut out = crate::alloc::zeroed(n);
     thread::scope(|s| {
         let mut rest = out.as_mut_slice();
         for seg in segments {
