@@ -1437,25 +1437,36 @@ fn random_decimal_texts_read_exactly_as_str_parse() {
 #[test]
 fn columns_grow_by_an_eighth_not_by_doubling() {
     let rows = 1_500_000;
+    // Rows of one width, as a log's are, so that the hint's estimate is close.
     let mut text = String::from("t,gx\n");
     for i in 0..rows {
-        text.push_str(&format!("{i},{}\n", i % 7));
+        text.push_str(&format!("{i:07},{}\n", i % 7));
     }
     let chunk = 1 << 16;
-    let mut r = LogReader::new(ReadOptions::default()).unwrap();
-    for c in text.as_bytes().chunks(chunk) {
-        r.push(c).unwrap();
-    }
-    let log = r.finish().unwrap();
-    assert_eq!(log.rows, rows);
-    for v in log.rates.iter().chain(log.time.iter()) {
-        assert_eq!(v.len(), rows);
-        let room = v.capacity() - v.len();
-        assert!(
-            room <= rows / 8 + chunk / 2 + 1,
-            "capacity {} for {} values",
-            v.capacity(),
-            rows
-        );
+    // Without a hint; with the file's size (reserved once, about 2 % over); with a bogus
+    // size (2^40 bytes: at most 2^25 rows are reserved ahead).
+    for (hint, most) in [
+        (None, rows / 8 + chunk / 2 + 1),
+        (Some(text.len() as u64), rows / 25),
+        (Some(1u64 << 40), 1 << 25),
+    ] {
+        let mut r = LogReader::new(ReadOptions::default()).unwrap();
+        if let Some(h) = hint {
+            r.size_hint(h);
+        }
+        for c in text.as_bytes().chunks(chunk) {
+            r.push(c).unwrap();
+        }
+        let log = r.finish().unwrap();
+        assert_eq!(log.rows, rows);
+        for v in log.rates.iter().chain(log.time.iter()) {
+            assert_eq!(v.len(), rows);
+            let room = v.capacity() - v.len();
+            assert!(
+                room <= most,
+                "hint {hint:?}: capacity {} for {rows} values",
+                v.capacity()
+            );
+        }
     }
 }

@@ -155,19 +155,26 @@ impl RowSink {
 
     /// Room for `rows` more values in every column. A long column grows by an eighth of its
     /// length (at least `rows`), not by doubling: at tens of millions of rows a doubling would
-    /// ask for far more memory than the few percent needed (a wasm32 module has 4 GiB).
+    /// ask for far more memory than the few percent needed (a wasm32 module has 4 GiB). With
+    /// the size hint's `expected` row count it grows at once to that, by at most 4× (so a
+    /// bogus hint on a small log asks for little): one reallocation of each column instead of
+    /// several, whose freed blocks would fragment the module's memory.
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] (`log`) when the memory cannot be had.
-    fn make_room(&mut self, rows: usize) -> Result<()> {
+    fn make_room(&mut self, rows: usize, expected: Option<usize>) -> Result<()> {
         let columns = self.values.len();
         for v in &mut self.values {
             if v.capacity() - v.len() >= rows {
                 continue;
             }
-            if v.try_reserve_exact(rows.max(v.len() / 8)).is_err()
-                && v.try_reserve_exact(rows).is_err()
-            {
+            let len = v.len();
+            // Towards the hint's estimate in one step (at most 4× the length, 2^28 rows and
+            // 3 GiB of columns): a 24 h log at 1 kHz passes 2^25 rows with 39 % read.
+            let cap = (1usize << 28).min((3usize << 30) / 8 / columns.max(1));
+            let towards = expected.map_or(0, |e| e.min(len.saturating_mul(4)).min(cap));
+            let target = (len + rows.max(len / 8)).max(towards);
+            if v.try_reserve_exact(target - len).is_err() && v.try_reserve_exact(rows).is_err() {
                 let mib = (v.len() * columns * 8) >> 20;
                 return Err(Error::InvalidParameter {
                     name: "log",
@@ -407,6 +414,15 @@ pub struct LogReader {
     fast_rows: bool,
 }
 
+/// The rows a file of `size_hint` bytes will have, from the `bytes` read so far holding `rows`
+/// rows (2 % more, and at most one row per two bytes).
+fn expected_rows(size_hint: Option<u64>, bytes: u64, rows: usize) -> Option<usize> {
+    let total = size_hint? as f64;
+    let per_row = (bytes as f64 / rows.max(1) as f64).max(2.0);
+    // f64 → usize saturates, also on 32-bit targets.
+    Some((total / per_row * 1.02 + 16.0).min(total / 2.0 + 16.0) as usize)
+}
+
 impl LogReader {
     /// A reader with these options.
     ///
@@ -441,18 +457,15 @@ impl LogReader {
     }
 
     fn apply_hint(&mut self) {
-        let (Some(total), State::Parsing(p)) = (self.size_hint, &mut self.state) else {
+        let State::Parsing(p) = &mut self.state else {
             return;
         };
-        let rows = p.sink.rows.max(1) as f64;
-        let per_row = (self.bytes as f64 / rows).max(2.0);
-        // f64 → usize saturates, also on 32-bit targets.
-        let est = (total as f64 / per_row * 1.02 + 16.0).min(total as f64 / 2.0 + 16.0);
-        // At most 2^28 rows (the most one wasm call takes) and 3 GiB of columns in all; the
-        // reservation is a hint (`try_reserve`): what cannot be had is left to the growth.
-        let columns = p.sink.values.len().max(1) as f64;
-        let cap = (2f64.powi(28)).min(3.0 * 2f64.powi(30) / 8.0 / columns);
-        p.sink.reserve(est.min(cap) as usize);
+        let Some(est) = expected_rows(self.size_hint, self.bytes, p.sink.rows) else {
+            return;
+        };
+        // At most 2^25 rows ahead: a bogus hint must not reserve gigabytes. A longer log grows
+        // its columns as it is read ([`RowSink::make_room`], towards the hint's estimate).
+        p.sink.reserve(est.min(1 << 25));
     }
 
     /// Feeds the next chunk of the file.
@@ -475,8 +488,9 @@ impl LogReader {
     fn push_inner(&mut self, chunk: &[u8]) -> Result<()> {
         match &mut self.state {
             State::Parsing(p) => {
+                let expected = expected_rows(self.size_hint, self.bytes, p.sink.rows);
                 // A row takes at least two bytes, and one line may be carried over.
-                p.sink.make_room(chunk.len() / 2 + 1)?;
+                p.sink.make_room(chunk.len() / 2 + 1, expected)?;
                 p.push(chunk)
             }
             State::Sniffing { buf, scan } => {
