@@ -119,12 +119,6 @@ export function readLogFile(file, readOptions, how = {}) {
  * is passed to {@link writeAtomicallyWith}; `how.progress` and `how.quiet` as for reading.
  */
 export function rewriteLogFile(file, identityRead, log, replacements, output, how = {}) {
-  let rewriter;
-  try {
-    rewriter = log.rewriter(replacements);
-  } catch (e) {
-    throw dataError(file, e);
-  }
   let fd;
   try {
     fd = openSync(file, 'r');
@@ -132,7 +126,13 @@ export function rewriteLogFile(file, identityRead, log, replacements, output, ho
     throw new DataError(file, `cannot open it again to rewrite it: ${e.message}`);
   }
   const changed = () => new DataError(file, 'changed while it was being processed; run again on a file that is not being written');
+  let rewriter;
   try {
+    try {
+      rewriter = log.rewriter(replacements);
+    } catch (e) {
+      throw dataError(file, e);
+    }
     if (!sameIdentity(identity(fstatSync(fd)), identityRead)) throw changed();
     const progress = progressLine('writing', output, identityRead.size, how);
     writeAtomicallyWith(output, (write) => {
@@ -151,17 +151,20 @@ export function rewriteLogFile(file, identityRead, log, replacements, output, ho
         done += n;
         progress.update(done);
       }
+      let rest;
       try {
-        write(rewriter.finish());
+        rest = rewriter.finish();
       } catch (e) {
         throw dataError(file, e);
       }
+      // A failed write is the output's error (writeAtomicallyWith), not the log's.
+      write(rest);
       progress.end();
       if (!sameIdentity(identity(fstatSync(fd)), identityRead) || done !== identityRead.size) throw changed();
     }, how.beforeRename);
   } finally {
     closeSync(fd);
-    rewriter.free();
+    rewriter?.free();
   }
 }
 
