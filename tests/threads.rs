@@ -138,6 +138,12 @@ fn what_the_segments_do_not_cover_goes_to_denoise() {
         denoise_parallel(&bad, &base, 2).unwrap_err().to_string(),
         denoise(&bad, &base).unwrap_err().to_string()
     );
+    for short in [vec![], vec![1.0; 7]] {
+        assert_eq!(
+            denoise_parallel(&short, &base, 2).unwrap_err().to_string(),
+            denoise(&short, &base).unwrap_err().to_string()
+        );
+    }
     let mut unknown = base.clone();
     unknown.estimate.wavelet = "db99".into();
     assert_eq!(
