@@ -2,29 +2,19 @@
 //! `denoiseParallel`) against the whole-signal pipeline: the same coefficients, model,
 //! thresholds and output, bit for bit, and `None` for what the segments do not cover.
 
+mod common;
+
+use common::segments::{assert_same, signal};
 use gyrowave::denoise::segments::{decide, decide_from_stats, Layout, Segment};
 use gyrowave::denoise::{
     denoise, BandStats, DenoiseOptions, Detrend, EstimateOptions, Mode, Transform,
 };
 use gyrowave::dwt::Dwt;
-use gyrowave::synth::{synthesize, SynthParams};
 use gyrowave::threshold::{NoiseLevel, Rule, ThresholdFn};
 use gyrowave::wavelet::Wavelet;
 
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
-
-fn signal(n: usize, seed: u64) -> Vec<f64> {
-    let p = SynthParams {
-        length: n,
-        gamma: 1.0,
-        q: 1.0,
-        sigma_w2: 4.0,
-        bias: 0.3,
-        seed,
-    };
-    synthesize(&p).unwrap()
-}
 
 fn options(wavelet: &str, level: usize, rule: Rule, threshold: ThresholdFn) -> DenoiseOptions {
     DenoiseOptions {
@@ -91,15 +81,6 @@ fn by_segments(
         out[owned].copy_from_slice(&buf[r]);
     }
     (bands, decision, out)
-}
-
-fn assert_same(got: &[f64], want: &[f64], what: &str) {
-    assert_eq!(got.len(), want.len(), "{what}");
-    for (i, (g, w)) in got.iter().zip(want).enumerate() {
-        // == (not the bits): an inverse block that runs the detail taps adds exact zeros, which
-        // may turn a −0 into +0.
-        assert!(g == w, "{what}: sample {i}: {g} against {w}");
-    }
 }
 
 #[test]

@@ -3,33 +3,18 @@
 //! path it hands to `denoise`.
 #![cfg(not(target_arch = "wasm32"))]
 
+mod common;
+
+use common::segments::{assert_same as same_samples, signal};
 use gyrowave::denoise::threads::{denoise_parallel, MIN_PER_THREAD};
 use gyrowave::denoise::{denoise, DenoiseOptions, Denoised, Detrend, Mode, Transform};
-use gyrowave::synth::{synthesize, SynthParams};
 use gyrowave::threshold::{NoiseLevel, Rule, ThresholdFn};
-
-fn signal(n: usize, seed: u64) -> Vec<f64> {
-    let p = SynthParams {
-        length: n,
-        gamma: 1.0,
-        q: 1.0,
-        sigma_w2: 4.0,
-        bias: 0.3,
-        seed,
-    };
-    synthesize(&p).unwrap()
-}
 
 fn assert_same(got: &Denoised, want: &Denoised, what: &str) {
     assert_eq!(got.model, want.model, "{what}: model");
     assert_eq!(got.thresholds, want.thresholds, "{what}: thresholds");
     assert_eq!(got.warnings, want.warnings, "{what}: warnings");
-    assert_eq!(got.signal.len(), want.signal.len(), "{what}: length");
-    for (i, (g, w)) in got.signal.iter().zip(&want.signal).enumerate() {
-        // == (not the bits): an inverse block that runs the detail taps adds exact zeros, which
-        // may turn a −0 into +0 (as in tests/segments.rs).
-        assert!(g == w, "{what}: sample {i}: {g} against {w}");
-    }
+    same_samples(&got.signal, &want.signal, &format!("{what}: output"));
 }
 
 #[test]

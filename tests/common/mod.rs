@@ -3,3 +3,4 @@
 
 pub mod golden;
 pub mod naive_dwt;
+pub mod segments;
