@@ -103,7 +103,7 @@ fn forward(layout: &Layout, x: &[f64]) -> Result<Option<(Vec<Segment>, Vec<f64>)
 /// 0 = cA_J, then the detail scales coarsest first (the order of [`Segment::own_bands`]).
 fn band_pieces<'a>(layout: &Layout, bands: &'a mut [f64]) -> Vec<Vec<&'a mut [f64]>> {
     let parts = layout.parts();
-    let offsets = layout.packed_offsets().to_vec();
+    let offsets = layout.packed_offsets();
     let level = offsets.len() - 2;
     let mut pieces: Vec<Vec<&mut [f64]>> = (0..parts).map(|_| Vec::new()).collect();
     let mut rest = bands;

@@ -164,14 +164,14 @@ impl RowSink {
     /// [`Error::InvalidParameter`] (`log`) when the memory cannot be had.
     fn make_room(&mut self, rows: usize, expected: Option<usize>) -> Result<()> {
         let columns = self.values.len();
+        // Towards the hint's estimate in one step (at most 4× the length, 2^28 rows and 3 GiB
+        // of columns): a 24 h log at 1 kHz passes 2^25 rows with 39 % read.
+        let cap = (1usize << 28).min((3usize << 30) / 8 / columns.max(1));
         for v in &mut self.values {
             if v.capacity() - v.len() >= rows {
                 continue;
             }
             let len = v.len();
-            // Towards the hint's estimate in one step (at most 4× the length, 2^28 rows and
-            // 3 GiB of columns): a 24 h log at 1 kHz passes 2^25 rows with 39 % read.
-            let cap = (1usize << 28).min((3usize << 30) / 8 / columns.max(1));
             let towards = expected.map_or(0, |e| e.min(len.saturating_mul(4)).min(cap));
             let target = (len + rows.max(len / 8)).max(towards);
             if v.try_reserve_exact(target - len).is_err() && v.try_reserve_exact(rows).is_err() {
