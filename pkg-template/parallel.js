@@ -113,8 +113,19 @@ export async function denoiseParallel(signal, options, parallel) {
   const threads = checkParallelOptions(parallel) ?? Math.min(os.availableParallelism?.() ?? os.cpus().length, 8);
   // Anything but a Float64Array (other typed arrays, arrays of numbers, bad values) takes
   // denoise's own path, which converts or rejects it.
-  const parts = signal instanceof Float64Array ? Math.min(threads, Math.floor(signal.length / MIN_PER_THREAD)) : 1;
-  const task = queue.then(() => (parts > 1 ? run(signal, options, parts) : denoise(signal, options)));
+  let parts = signal instanceof Float64Array ? Math.min(threads, Math.floor(signal.length / MIN_PER_THREAD)) : 1;
+  // `out`: the threads write a shared array, copied into `out` at the end. An `out` that is not
+  // a Float64Array of the signal's length goes to denoise, which rejects it.
+  const out = options?.out;
+  if (out !== undefined && !(out instanceof Float64Array && out.length === signal.length)) parts = 1;
+  const threaded = async () => {
+    if (out === undefined) return run(signal, options, parts);
+    const { out: _, ...rest } = options;
+    const result = await run(signal, rest, parts);
+    out.set(result.signal);
+    return { ...result, signal: out };
+  };
+  const task = queue.then(() => (parts > 1 ? threaded() : denoise(signal, options)));
   queue = task.catch(() => {});
   return task;
 }

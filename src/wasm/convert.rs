@@ -187,6 +187,38 @@ pub(crate) fn f64_array(v: &[f64]) -> Float64Array {
     Float64Array::from(v)
 }
 
+/// The `out` key of an options object (`undefined` when absent or when the options are not an
+/// object, which [`options`] then reports).
+pub(crate) fn out_option(opts: &JsValue) -> JsValue {
+    if !opts.is_object() {
+        return JsValue::UNDEFINED;
+    }
+    Reflect::get(opts, &JsValue::from_str("out")).unwrap_or(JsValue::UNDEFINED)
+}
+
+/// `out` checked as the array a result of `n` samples is written into: a `Float64Array` of
+/// length n. `None` when `out` is undefined.
+///
+/// # Errors
+/// Anything else, named in the message (`func`'s options).
+pub(crate) fn out_array(out: &JsValue, n: usize, func: &str) -> WasmResult<Option<Float64Array>> {
+    if out.is_undefined() {
+        return Ok(None);
+    }
+    let what = if tag(out).as_deref() == Some("Float64Array") {
+        let a = out.unchecked_ref::<Float64Array>();
+        if a.length() as usize == n {
+            return Ok(Some(a.clone()));
+        }
+        format!("a Float64Array of {} values", a.length())
+    } else {
+        describe(out)
+    };
+    Err(JsError::new(&format!(
+        "invalid options for {func}: out must be a Float64Array of the signal's length ({n}), got {what}"
+    )))
+}
+
 /// Reads an options object into `T` (a camelCase struct with `deny_unknown_fields`).
 /// `undefined` and `null` give `T::default()`. Messages name the offending key:
 /// `invalid options for wavedec: level: invalid type: string "5", expected usize`.

@@ -1,7 +1,9 @@
 //! `estimateNoise` and `denoise`: the 1/f + white fit and the seed's thresholding pipeline.
 
 use super::allan::{arw_term, rate_unit, sample_rate as sample_rate_opt};
-use super::convert::{f64_array, f64_vec_for, js_err, options, set, strings, to_js, WasmResult};
+use super::convert::{
+    f64_array, f64_vec_for, js_err, options, out_array, out_option, set, strings, to_js, WasmResult,
+};
 use super::transform::{DEFAULT_LEVEL, DEFAULT_WAVELET};
 use crate::allan::RateUnit;
 use crate::denoise::{
@@ -58,6 +60,10 @@ struct DenoiseOpts {
     preset: Option<String>,
     sample_rate: Option<f64>,
     unit: Option<String>,
+    /// The array the signal is written into; read as a JS value by [`denoise`] itself
+    /// ([`out_option`]), here only so that the key is known.
+    #[allow(dead_code)]
+    out: Option<serde::de::IgnoredAny>,
 }
 
 /// `Some(parsed)` when the option was given, else the base value.
@@ -226,13 +232,25 @@ pub(super) fn denoised_object(
 }
 
 /// Denoises a signal; returns `{ signal: Float64Array, model, thresholds, warnings }`.
+///
+/// With the option `out` (a `Float64Array` of the signal's length) the signal is written into
+/// that array, which is returned as `signal`: no new array. The input is copied into the
+/// module first, so `out` may be the input itself. On an error `out` is left as it was.
 #[wasm_bindgen(js_name = denoise)]
 pub fn denoise(signal: JsValue, opts: JsValue) -> WasmResult<Object> {
+    let out = out_option(&opts);
     let (o, arw) = denoise_options(opts, "denoise")?;
     // The wiener rule holds the transforms of the data and of the pilot at once.
     let stages = if o.rule == Rule::Wiener { 2 } else { 1 };
     let x = f64_vec_for(&signal, "signal", stages * heap_per_sample(&o.estimate))?;
+    let out = out_array(&out, x.len(), "denoise")?;
     let d = denoise_owned(x, &o).map_err(js_err)?;
-    let signal = f64_array(&d.signal);
+    let signal: JsValue = match out {
+        Some(a) => {
+            a.copy_from(&d.signal);
+            a.into()
+        }
+        None => f64_array(&d.signal).into(),
+    };
     denoised_object(&signal, &d.model, &d.thresholds, &d.warnings, arw)
 }

@@ -39,13 +39,16 @@ wavedec(x, { levle: 3 });
 // @ts-expect-error unknown rule
 denoise(x, { rule: 'minimax' });
 const w: Denoised = denoise(x, { preset: 'robust-swt-wiener', wienerPilot: 'universal', wienerWavelet: 'sym8' });
+const into: Float64Array = denoise(x, { out: new Float64Array(x.length) }).signal;
+// @ts-expect-error out is a Float64Array
+denoise(x, { out: [0, 0] });
 // @ts-expect-error the pilot cannot be the wiener rule itself
 denoise(x, { rule: 'wiener', wienerPilot: 'wiener' });
 // @ts-expect-error a string is not a signal
 estimateNoise('1,2,3');
 // @ts-expect-error seed is required
 synthesize({ length: 1, gamma: 1, q: 1, sigmaW2: 1 });
-export { names, first, y, g, m, csv, again, rate, par, closed, p, q };
+export { names, first, y, g, m, csv, again, rate, par, closed, p, q, into };
 `;
 
 for (const resolution of ['node16', 'bundler']) {

@@ -80,9 +80,10 @@ export function run(argv) {
     const x = columns[k];
     columns[k] = null;
     try {
-      d = denoise(x, v.allan ? { ...opts, sampleRate: fs, unit } : opts);
+      const before = v.allan ? allanOf(x, fs, unit) : undefined;
+      // In place: the column is not needed afterwards, and no second array of its size is made.
+      d = denoise(x, { ...opts, ...(v.allan ? { sampleRate: fs, unit } : {}), out: x });
       if (v.allan) {
-        const before = allanOf(x, fs, unit);
         const after = allanOf(d.signal, fs, unit);
         axes.push({ column: header[col], index: col, before, after, waveletArw: d.arw ?? null });
       }
