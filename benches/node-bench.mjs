@@ -11,6 +11,9 @@
 // needs beyond its input, measured in a fresh process per engine and size (peak resident set
 // minus the resident set just before the call; for wasm also the module's memory).
 //
+// A row "wasm, into out": the same denoise writing into one Float64Array the caller keeps
+// between calls (the option out), so that no new array's memory pages are touched; time only.
+//
 // Two more rows when the machine has more than one core: the Rust crate's denoise_parallel
 // (std threads) and the package's denoiseParallel (worker threads), one segment per thread,
 // the same result as denoise; time only.
@@ -113,7 +116,7 @@ const jsonLines = (out) =>
 // after the other, and each figure is the best over all rounds. On a shared machine the
 // speed drifts over seconds; taking turns keeps such a drift from landing on one engine only.
 const rounds = Number(argValue('--rounds') ?? 3);
-const rows = SIZES.map(([n, label]) => ({ n, label, repeat: n <= 2_000_000 ? 7 : 3, wasm: {}, threads: {}, native: {}, nativeThreads: {}, pywt: {} }));
+const rows = SIZES.map(([n, label]) => ({ n, label, repeat: n <= 2_000_000 ? 7 : 3, wasm: {}, into: {}, threads: {}, native: {}, nativeThreads: {}, pywt: {} }));
 // denoiseParallel's threads: the machine's parallelism, at most 8 (the package's default).
 const THREADS = Math.min(os.availableParallelism?.() ?? os.cpus().length, 8);
 const keepBest = (into, key, v) => {
@@ -175,6 +178,7 @@ if (native) {
 const nativeBin = `${root}/target/release/examples/denoise_throughput`;
 
 const signals = new Map();
+const outs = new Map();
 for (let round = 0; round < rounds; round++) {
   for (const row of rows) {
     const { n, repeat } = row;
@@ -185,6 +189,10 @@ for (let round = 0; round < rounds; round++) {
     }
     const x = signals.get(n);
     keepBest(row.wasm, 'denoise', best(() => g.denoise(x), repeat));
+    // The same call writing into one array the caller keeps (the option out): no new array.
+    if (!outs.has(n)) outs.set(n, new Float64Array(n));
+    const out = outs.get(n);
+    keepBest(row.into, 'denoise', best(() => g.denoise(x, { out }), repeat));
     if (THREADS > 1) keepBest(row.threads, 'denoise', await bestAsync(() => g.denoiseParallel(x, undefined, { threads: THREADS }), repeat));
     keepBest(row.wasm, 'transform', best(() => g.waverec(g.wavedec(x), { length: n }), repeat));
     if (native) {
@@ -255,6 +263,7 @@ if (args.has('--json')) {
     table.push([r.label, 'native', ms(r.native.denoise), rate(r.n, r.native.denoise), ratio(r.native.denoise, p), ms(r.native.transform), gmadds(r.n, r.native.transform), ofPeak(r.n, r.native.transform), mem(r.native.extraBytes, r.n)]);
     if (r.nativeThreads.count > 1) table.push([r.label, `native, ${r.nativeThreads.count} threads`, ms(r.nativeThreads.denoise), rate(r.n, r.nativeThreads.denoise), ratio(r.nativeThreads.denoise, p), '—', '—', '—', '—']);
     table.push([r.label, 'wasm (Node)', ms(r.wasm.denoise), rate(r.n, r.wasm.denoise), ratio(r.wasm.denoise, p), ms(r.wasm.transform), gmadds(r.n, r.wasm.transform), ofPeak(r.n, r.wasm.transform), mem(r.wasm.extraBytes, r.n)]);
+    table.push([r.label, 'wasm, into out', ms(r.into.denoise), rate(r.n, r.into.denoise), ratio(r.into.denoise, p), '—', '—', '—', '—']);
     if (THREADS > 1) table.push([r.label, `wasm, ${THREADS} threads`, ms(r.threads.denoise), rate(r.n, r.threads.denoise), ratio(r.threads.denoise, p), '—', '—', '—', '—']);
     table.push([r.label, 'PyWavelets', ms(p), rate(r.n, p), p === undefined ? '—' : '1.00', ms(r.pywt.transform), gmadds(r.n, r.pywt.transform), ofPeak(r.n, r.pywt.transform), mem(r.pywt.extraBytes, r.n)]);
   }
