@@ -11,8 +11,10 @@
 //! made of (`12345.67`, `-0.012345`, `1.5e-3`): at most 19 digits whose value w < 2^53 and a
 //! decimal exponent |e| ≤ 22, so that w and 10^|e| are exact f64s and one IEEE multiplication
 //! or division, rounded once, gives the correctly rounded result, the same bits as
-//! `str::parse`. Every other text goes to `str::parse`, which therefore also decides what is
-//! and is not a number.
+//! `str::parse`. The 17-digit texts of shortest round-trip writers (this one's too) have
+//! 2^53 < w < 10^19: for those with a negative exponent, [`exact_quotient`] rounds w / 10^k
+//! exactly with integer arithmetic and leaves only ties and edge cases to `str::parse`. Every
+//! other text goes to `str::parse`, which therefore also decides what is and is not a number.
 //!
 //! Writing prints the shortest digits that round-trip (Ryū, the `ryu` crate), as plain
 //! decimals when 1e-5 ≤ |x| < 1e16 (the text of Rust's `{}`), and in exponent form outside
@@ -101,14 +103,25 @@ pub(crate) fn scan_decimal(s: &[u8], at: usize, sep: u8) -> Option<(f64, usize)>
     let neg = sign(s, &mut i);
     let mut w: u64 = 0;
     let mut digits = mantissa_digits(s, &mut i, &mut w);
+    // The zeros in front of the first nonzero digit (of `0.000123`) hold no value: they count
+    // in the exponent but not against the 19 digits.
+    let mut lead = if w == 0 { digits } else { 0 };
     let mut frac = 0usize;
     if i < n && s[i] == sep {
         i += 1;
-        frac = mantissa_digits(s, &mut i, &mut w);
+        let start = i;
+        if w == 0 {
+            while i < n && s[i] == b'0' {
+                i += 1;
+            }
+            lead += i - start;
+        }
+        mantissa_digits(s, &mut i, &mut w);
+        frac = i - start;
         digits += frac;
     }
     // Up to 19 digits fit in u64 (< 10^19 < 2^64): no wrap-around happened then.
-    if digits == 0 || digits > 19 || w > (1u64 << 53) {
+    if digits == 0 || digits - lead > 19 {
         return None;
     }
     let mut e = -(frac as i64);
@@ -129,13 +142,76 @@ pub(crate) fn scan_decimal(s: &[u8], at: usize, sep: u8) -> Option<(f64, usize)>
         }
         e += if eneg { -x } else { x };
     }
-    let v = w as f64;
-    let v = if e >= 0 {
-        *POW10.get(e as usize)? * v
+    let v = if w > (1u64 << 53) {
+        // More digits than an f64 holds (a shortest round-trip text has up to 17).
+        if !(-22..0).contains(&e) {
+            return None;
+        }
+        exact_quotient(w, (-e) as usize)?
+    } else if e >= 0 {
+        *POW10.get(e as usize)? * w as f64
     } else {
-        v / *POW10.get((-e) as usize)?
+        w as f64 / *POW10.get((-e) as usize)?
     };
     Some((if neg { -v } else { v }, i))
+}
+
+/// 5^0 .. 5^22, every one a u64.
+const POW5: [u64; 23] = {
+    let mut t = [1u64; 23];
+    let mut k = 1;
+    while k < 23 {
+        t[k] = t[k - 1] * 5;
+        k += 1;
+    }
+    t
+};
+
+/// w / 10^k rounded to the nearest f64 (as `str::parse` rounds it), for 2^53 < w < 10^19 and
+/// 1 ≤ k ≤ 22; `None` where this does not decide, and `str::parse` then does: a decimal
+/// exactly halfway between two f64s, a result below about 1e-6 or of 2^(53 − k) or more, one
+/// at the bottom of its binade (where the spacing below halves).
+///
+/// The candidate r = fl(fl(w) / 10^k) has a relative error below 2^−52, so with r = m / 2^s
+/// (m the 53-bit significand) |m − (w / 10^k)·2^s| ≤ 2. m is the nearest iff
+/// (2m − 1)·10^k < w·2^(s+1) < (2m + 1)·10^k, that is iff |d| < 5^k with
+/// d = w·2^(s+1−k) − 2m·5^k. Since |d| ≤ 4·5^k < 2^54, d is exact in i64 when computed
+/// modulo 2^64 (wrapping), though its terms reach 2^128; m moves by one (d by 2·5^k) at most
+/// twice until it holds.
+fn exact_quotient(w: u64, k: usize) -> Option<f64> {
+    let r = w as f64 / POW10[k];
+    let bits = r.to_bits();
+    let biased = (bits >> 52) & 0x7ff;
+    // r = m · 2^(biased − 1075), so s = 1075 − biased.
+    let shift = 1076 - biased as i64 - k as i64;
+    if !(0..=64).contains(&shift) {
+        return None;
+    }
+    const HIDDEN: u64 = 1 << 52;
+    let mut m = (bits & (HIDDEN - 1)) | HIDDEN;
+    // w·2^shift modulo 2^64 (the bits shifted out are multiples of 2^64).
+    let x = if shift == 64 { 0 } else { w << shift };
+    let p = POW5[k] as i64;
+    let mut d = x.wrapping_sub((2 * m).wrapping_mul(p as u64)) as i64;
+    for _ in 0..3 {
+        if d > -p && d < p {
+            return (m != HIDDEN).then(|| f64::from_bits((biased << 52) | (m - HIDDEN)));
+        }
+        if d == p || d == -p {
+            return None;
+        }
+        if d < 0 {
+            m -= 1;
+            d += 2 * p;
+        } else {
+            m += 1;
+            d -= 2 * p;
+        }
+        if !(HIDDEN..2 * HIDDEN).contains(&m) {
+            return None;
+        }
+    }
+    None
 }
 
 /// An optional `-` or `+` at `s[*i]`, stepped over: whether it was `-`.
@@ -426,6 +502,123 @@ mod tests {
                 "{t:?}"
             );
         }
+    }
+
+    /// The shortest round-trip texts the writer makes (17 digits and fewer), of random values
+    /// and of the values at and around every power of two, read by the fast path with the
+    /// bits of `str::parse`; those whose digits' value exceeds 2^53 go through
+    /// `exact_quotient`, which must decide nearly all of them.
+    #[test]
+    fn fast_path_reads_the_writers_17_digit_texts_exactly() {
+        let mut r = Rng(0x5eed_0017);
+        let (mut long, mut decided) = (0, 0);
+        let mut check = |x: f64| {
+            let mut out = Vec::new();
+            write_number(&mut out, x, false);
+            let want = std::str::from_utf8(&out).unwrap().parse::<f64>().unwrap();
+            let digits = out.iter().filter(|c| c.is_ascii_digit()).count();
+            if let Some(v) = fast_decimal(&out, b'.') {
+                assert_eq!(
+                    v.to_bits(),
+                    want.to_bits(),
+                    "{:?}",
+                    String::from_utf8_lossy(&out)
+                );
+                if digits >= 17 {
+                    decided += 1;
+                }
+            }
+            if digits >= 17 {
+                long += 1;
+            }
+        };
+        for _ in 0..300_000 {
+            // Rates of a gyro log: magnitudes 1e-3 .. 1e3, both signs.
+            let mag = 10f64.powf(r.below(6_000) as f64 / 1000.0 - 3.0);
+            let frac = (r.next() >> 11) as f64 / (1u64 << 53) as f64;
+            let x = mag * (1.0 + frac);
+            check(if r.below(2) == 0 { x } else { -x });
+        }
+        for k in -10..52 {
+            let p = 2f64.powi(k);
+            let mut x = next_down(next_down(p));
+            for _ in 0..5 {
+                check(x);
+                x = next_up(x);
+            }
+        }
+        assert!(long > 100_000, "{long} texts of 17 digits");
+        assert!(
+            decided * 100 > long * 99,
+            "exact_quotient decided {decided} of {long}"
+        );
+    }
+
+    /// Decimals exactly halfway between two f64s (and one unit in the last digit either side):
+    /// w / 10^k = (2m + 1) / 2^(s + 1), which a 19-digit w reaches for s ≤ 2. Ties are left to
+    /// `str::parse` (round half to even); the neighbours are decided, with its bits.
+    #[test]
+    fn exact_quotient_leaves_ties_and_decides_their_neighbours() {
+        let mut r = Rng(7);
+        for _ in 0..20_000 {
+            let m = (1u64 << 52) + (r.next() >> 12);
+            let s = 1 + r.below(2) as u32; // 1 or 2
+            let k = (s + 1) as usize;
+            let w = (2 * m + 1) * 5u64.pow(s + 1);
+            assert!(w > (1 << 53) && w < 10_000_000_000_000_000_000);
+            for (wt, tie) in [(w, true), (w - 1, false), (w + 1, false)] {
+                let digits = wt.to_string();
+                let (int, frac) = digits.split_at(digits.len() - k);
+                let text = format!("{int}.{frac}");
+                let want = text.parse::<f64>().unwrap();
+                let got = exact_quotient(wt, k);
+                if tie {
+                    assert_eq!(got, None, "{text}");
+                } else {
+                    assert_eq!(got.map(f64::to_bits), Some(want.to_bits()), "{text}");
+                }
+                let parsed = parse_number(&text, false).unwrap();
+                assert_eq!(parsed.to_bits(), want.to_bits(), "{text}");
+            }
+        }
+    }
+
+    /// Random 17–19-digit mantissas with 1–22 fractional digits (and leading zeros): the
+    /// fast path's value is `str::parse`'s whenever it gives one, and it gives one for nearly
+    /// all that `exact_quotient` covers (results from about 1e-6 to 2^(53 − k)).
+    #[test]
+    fn long_mantissas_equal_str_parse() {
+        let mut r = Rng(0x0019_d161);
+        let (mut covered, mut decided) = (0, 0);
+        for _ in 0..400_000 {
+            let w = (1u64 << 53) + r.next() % (10_000_000_000_000_000_000 - (1 << 53));
+            let k = 1 + r.below(22);
+            let digits = w.to_string();
+            let text = if k < digits.len() {
+                let (int, frac) = digits.split_at(digits.len() - k);
+                format!("{int}.{frac}")
+            } else {
+                format!("0.{}{digits}", "0".repeat(k - digits.len()))
+            };
+            let want = text.parse::<f64>().unwrap();
+            let got = fast_decimal(text.as_bytes(), b'.');
+            if let Some(v) = got {
+                assert_eq!(v.to_bits(), want.to_bits(), "{text}");
+            }
+            if (1e-6..2f64.powi(53 - k as i32)).contains(&want) {
+                covered += 1;
+                decided += usize::from(got.is_some());
+            }
+            assert_eq!(
+                parse_number(&text, false).unwrap().to_bits(),
+                want.to_bits(),
+                "{text}"
+            );
+        }
+        assert!(
+            covered > 100_000 && decided * 100 > covered * 99,
+            "{decided} of {covered}"
+        );
     }
 
     #[test]
