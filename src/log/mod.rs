@@ -313,7 +313,7 @@ impl Log {
     /// Options that read a file of this layout the way this log was read, with nothing left
     /// to detection except a header in a comment line: its delimiter, decimal separator,
     /// header, time column and rate columns (by index). Re-reading a rewritten file
-    /// ([`rewrite_columns`](super::rewrite_columns)) with them gives the new values whatever
+    /// ([`rewrite_columns`]) with them gives the new values whatever
     /// the new numbers' text would make the detection decide.
     pub fn pinned_options(&self) -> ReadOptions {
         ReadOptions {
