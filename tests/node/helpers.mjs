@@ -51,3 +51,14 @@ export function lcgSignal(n, seed = 1) {
   }
   return out;
 }
+
+/** Two denoise() results are equal: every sample (===), the model, thresholds, warnings. */
+export function assertSameDenoised(got, want, what) {
+  assert.equal(got.signal.length, want.signal.length, what);
+  let differ = 0;
+  for (let i = 0; i < want.signal.length; i++) if (got.signal[i] !== want.signal[i]) differ++;
+  assert.equal(differ, 0, `${what}: ${differ} samples differ`);
+  const { signal: _a, ...restGot } = got;
+  const { signal: _b, ...restWant } = want;
+  assert.deepEqual(restGot, restWant, what);
+}

@@ -4,21 +4,16 @@
 import { test, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { denoise, denoiseParallel, closeWorkers, estimateNoise, synthesize } from 'gyrowave';
-import { throwsJsError } from './helpers.mjs';
+import { throwsJsError, assertSameDenoised } from './helpers.mjs';
 
 after(() => closeWorkers());
 
 const signal = (length, seed = 1) => synthesize({ length, gamma: 1, q: 1, sigmaW2: 2, bias: 0.1, seed });
 
-/** The result written into `out` is denoise()'s without it: every sample, model, thresholds. */
+/** The result written into `out` is denoise()'s without it, and its signal is out itself. */
 function assertSameInto(got, want, out, what) {
   assert.equal(got.signal, out, `${what}: signal is out itself`);
-  let differ = 0;
-  for (let i = 0; i < want.signal.length; i++) if (got.signal[i] !== want.signal[i]) differ++;
-  assert.equal(differ, 0, `${what}: ${differ} samples differ`);
-  const { signal: _a, ...restGot } = got;
-  const { signal: _b, ...restWant } = want;
-  assert.deepEqual(restGot, restWant, what);
+  assertSameDenoised(got, want, what);
 }
 
 test('out receives the result denoise would return, for several rules and transforms', () => {

@@ -7,21 +7,11 @@ import { spawnSync } from 'node:child_process';
 import { mkdtempSync, writeFileSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
 import { denoise, denoiseParallel, closeWorkers, synthesize } from 'gyrowave';
+import { assertSameDenoised as assertSame } from './helpers.mjs';
 
 after(() => closeWorkers());
 
 const signal = (length, seed = 1) => synthesize({ length, gamma: 1, q: 1, sigmaW2: 2, bias: 0.1, seed });
-
-/** denoiseParallel's result equals denoise's: every sample, the model, thresholds, warnings. */
-function assertSame(got, want, what) {
-  assert.equal(got.signal.length, want.signal.length, what);
-  let differ = 0;
-  for (let i = 0; i < want.signal.length; i++) if (got.signal[i] !== want.signal[i]) differ++;
-  assert.equal(differ, 0, `${what}: ${differ} samples differ`);
-  const { signal: _a, ...restGot } = got;
-  const { signal: _b, ...restWant } = want;
-  assert.deepEqual(restGot, restWant, what);
-}
 
 test('the threaded path gives denoise()s result, for the rules and options it covers', async () => {
   const x = signal(1 << 18);
