@@ -554,6 +554,18 @@ mod tests {
         );
     }
 
+    /// The decimal text of w / 10^k: w's digits with a point k from the right (`0.00…` in
+    /// front when k is at least their count).
+    fn with_point(w: u64, k: usize) -> String {
+        let digits = w.to_string();
+        if k < digits.len() {
+            let (int, frac) = digits.split_at(digits.len() - k);
+            format!("{int}.{frac}")
+        } else {
+            format!("0.{}{digits}", "0".repeat(k - digits.len()))
+        }
+    }
+
     /// Decimals exactly halfway between two f64s (and one unit in the last digit either side):
     /// w / 10^k = (2m + 1) / 2^(s + 1), which a 19-digit w reaches for s ≤ 2. Ties are left to
     /// `str::parse` (round half to even); the neighbours are decided, with its bits.
@@ -567,9 +579,7 @@ mod tests {
             let w = (2 * m + 1) * 5u64.pow(s + 1);
             assert!(w > (1 << 53) && w < 10_000_000_000_000_000_000);
             for (wt, tie) in [(w, true), (w - 1, false), (w + 1, false)] {
-                let digits = wt.to_string();
-                let (int, frac) = digits.split_at(digits.len() - k);
-                let text = format!("{int}.{frac}");
+                let text = with_point(wt, k);
                 let want = text.parse::<f64>().unwrap();
                 let got = exact_quotient(wt, k);
                 if tie {
@@ -593,13 +603,7 @@ mod tests {
         for _ in 0..400_000 {
             let w = (1u64 << 53) + r.next() % (10_000_000_000_000_000_000 - (1 << 53));
             let k = 1 + r.below(22);
-            let digits = w.to_string();
-            let text = if k < digits.len() {
-                let (int, frac) = digits.split_at(digits.len() - k);
-                format!("{int}.{frac}")
-            } else {
-                format!("0.{}{digits}", "0".repeat(k - digits.len()))
-            };
+            let text = with_point(w, k);
             let want = text.parse::<f64>().unwrap();
             let got = fast_decimal(text.as_bytes(), b'.');
             if let Some(v) = got {
