@@ -72,7 +72,7 @@ const IBLOCK: usize = BLOCK;
 
 /// Outputs per chunk, a multiple of [`BLOCK`]: each chunk's two polyphase windows take
 /// 2 × (CHUNK + 32) values, 8.7 KiB of stack.
-pub(super) const CHUNK: usize = 512;
+const CHUNK: usize = 512;
 
 /// The largest filter the kernels take (db20 and sym20 have 40 taps).
 pub(crate) const MAX_TAPS: usize = 64;
@@ -101,7 +101,7 @@ pub(crate) fn as_out(s: &mut [f64]) -> &mut [MaybeUninit<f64>] {
 /// period `ne` is a level's extended length (the forward's input, the inverse's output) or,
 /// for the inverse's bands, half of it.
 #[inline]
-pub(super) fn wrap(u: usize, taps: usize, ne: usize) -> usize {
+fn wrap(u: usize, taps: usize, ne: usize) -> usize {
     let mut t = u as isize - (taps / 2 - 1) as isize;
     let ne = ne as isize;
     while t < 0 {
@@ -115,7 +115,7 @@ pub(super) fn wrap(u: usize, taps: usize, ne: usize) -> usize {
 
 /// Whether the AVX2 + FMA copies of the levels run on this processor.
 #[inline]
-pub(super) fn has_fma() -> bool {
+fn has_fma() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
         std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
@@ -170,6 +170,13 @@ fn forward_generic<const FMA: bool>(
     rec_hi: &[f64],
     cd: &mut [MaybeUninit<f64>],
 ) {
+    let taps = rec_lo.len();
+    assert!(taps <= MAX_TAPS, "filters have at most {MAX_TAPS} taps");
+    let pairs = taps / 2;
+    let s0 = pairs - 1;
+    let ne = len + (len & 1);
+    let half = ne / 2;
+    assert!(len >= 1 && cd.len() == half && chain.len() >= half);
     // The samples the last chunk reads wrapped around (at most the first taps − 1; all of a
     // short signal), saved before the chunks overwrite them.
     let head_len = len.min(MAX_TAPS);
@@ -178,51 +185,11 @@ fn forward_generic<const FMA: bool>(
         Some(x) => &x[..head_len],
         None => &chain[..head_len],
     });
-    let half = len.div_ceil(2);
-    forward_range::<FMA>(
-        x,
-        chain,
-        len,
-        rec_lo,
-        rec_hi,
-        cd,
-        &head[..head_len],
-        0..half,
-    );
-}
-
-/// Outputs `range` of one forward level (see [`forward_level`] for `x`, `chain`, `len` and
-/// `cd`, which is the whole band). Input positions below `head.len()` are read from `head`
-/// (a copy of the level's first samples, saved before anything overwrote them), the others
-/// from `x` or `chain`. The outputs run in chunks upwards, each chunk's window copied before
-/// its outputs are written, so `chain` may hold the input as long as every position a chunk
-/// reads at or above `head.len()` still holds it.
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-pub(super) fn forward_range<const FMA: bool>(
-    x: Option<&[f64]>,
-    chain: &mut [f64],
-    len: usize,
-    rec_lo: &[f64],
-    rec_hi: &[f64],
-    cd: &mut [MaybeUninit<f64>],
-    head: &[f64],
-    range: std::ops::Range<usize>,
-) {
-    let taps = rec_lo.len();
-    assert!(taps <= MAX_TAPS, "filters have at most {MAX_TAPS} taps");
-    let pairs = taps / 2;
-    let s0 = pairs - 1;
-    let ne = len + (len & 1);
-    let half = ne / 2;
-    assert!(len >= 1 && cd.len() == half && chain.len() >= half && range.end <= half);
-    let head_len = head.len();
     // The window of output k: E[u] = P[2u], O[u] = P[2u + 1] for u = k .. k + pairs − 1, with
     // P[v] = xe[(v − s0) mod ne]. Interior u (lo ≤ u < hi) read x[2u − s0], x[2u + 1 − s0]
-    // directly; the others wrap around, repeat the last sample of an odd-length input or
-    // read the saved head.
+    // directly; the others wrap around or repeat the last sample of an odd-length input.
     let used = half + pairs - 1;
-    let lo = (head_len + s0).div_ceil(2).min(used);
+    let lo = s0.div_ceil(2).min(used);
     let hi = if len + s0 >= 2 {
         ((len + s0 - 2) / 2 + 1).clamp(lo, used)
     } else {
@@ -230,17 +197,17 @@ pub(super) fn forward_range<const FMA: bool>(
     };
     let mut even = [0.0f64; WINDOW];
     let mut odd = [0.0f64; WINDOW];
-    let mut k0 = range.start;
-    while k0 < range.end {
-        let cnt = CHUNK.min(range.end - k0);
+    let mut k0 = 0;
+    while k0 < half {
+        let cnt = CHUNK.min(half - k0);
         let end = k0 + cnt + pairs - 1;
         {
             let src: &[f64] = match x {
                 Some(x) => x,
                 None => &chain[..len],
             };
-            // An edge position is either among the saved first samples or at or above them
-            // (the last sample, position len − 1 ≥ half, which cA never overwrites).
+            // An edge position is either among the saved first samples or the last sample
+            // (position len − 1 ≥ half, which cA never overwrites).
             let at = |v: usize| {
                 let t = wrap(v, taps, ne).min(len - 1);
                 if t < head_len {

@@ -21,7 +21,6 @@
 mod block_portable;
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 mod block_simd128;
-mod cascade;
 mod kernel;
 mod mode;
 mod packed;

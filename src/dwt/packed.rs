@@ -16,7 +16,6 @@
 //! by value is transformed with no copy. The inverse runs the other way: cA_J is copied to the
 //! chain, each level expands it in place, and the chain ends holding the signal.
 
-use super::cascade;
 use super::kernel::{as_out, forward_level, inverse_level};
 use super::Dwt;
 use crate::error::{check_signal, Result};
@@ -113,25 +112,12 @@ impl Dwt {
     ) {
         let (lo, hi) = (self.wavelet.rec_lo(), self.wavelet.rec_hi());
         let offsets = self.packed_offsets();
-        if cascade::fits(&self.lengths) {
-            // cD_j for j = 1..J: the packed detail bands are coarsest first.
-            let (_, mut rest) = bands.split_at_mut(offsets[1]);
-            let mut cds = Vec::with_capacity(self.level);
-            for w in offsets[1..].windows(2) {
-                let (band, tail) = rest.split_at_mut(w[1] - w[0]);
-                cds.push(band);
-                rest = tail;
-            }
-            cds.reverse();
-            cascade::forward_cascade(x, chain, &self.lengths, lo, hi, &mut cds);
-        } else {
-            for j in 1..=self.level {
-                let m = self.level + 1 - j;
-                let half = self.lengths[j];
-                let cd = &mut bands[offsets[m]..offsets[m] + half];
-                let src = if j == 1 { x } else { None };
-                forward_level(src, chain, self.lengths[j - 1], lo, hi, cd);
-            }
+        for j in 1..=self.level {
+            let m = self.level + 1 - j;
+            let half = self.lengths[j];
+            let cd = &mut bands[offsets[m]..offsets[m] + half];
+            let src = if j == 1 { x } else { None };
+            forward_level(src, chain, self.lengths[j - 1], lo, hi, cd);
         }
         let top = self.lengths[self.level];
         for (b, &v) in bands[..top].iter_mut().zip(&chain[..top]) {
