@@ -36,8 +36,10 @@ const SIZES = [
   [7_200_000, '7.2M'],
 ];
 // Multiply-adds per sample of a J = 5, 20-tap decompose + reconstruct: 2 filters × 20 taps per
-// output pair, n/2 + n/4 + ... outputs each way, i.e. 2 × 20 × (1 − 2^−5) × n.
-const MADDS_PER_SAMPLE = 2 * 20 * (1 - 2 ** -5);
+// output pair, n/2 + n/4 + ... = (1 − 2^−5) × n output pairs each way (the reconstruction
+// gathers the same products), i.e. 2 ways × 2 × 20 × (1 − 2^−5) = 77.5 per sample. (Before
+// session 8 this counted one way only, 38.75, and so showed half the true rate.)
+const MADDS_PER_SAMPLE = 2 * 2 * 20 * (1 - 2 ** -5);
 
 if (!existsSync(new URL('../pkg/node.js', import.meta.url))) {
   console.error('node-bench: pkg/ is missing; run bash scripts/build-pkg.sh first');
@@ -276,7 +278,7 @@ if (args.has('--json')) {
   console.log("input's, one denoise in a fresh process (the returned array included: 1.00× of it is the output).");
   const growth = rows.map((r) => (r.wasm.wasmGrowth === undefined ? null : `${r.label}: ${(r.wasm.wasmGrowth / (8 * r.n)).toFixed(2)}× the input`)).filter(Boolean);
   if (growth.length) console.log(`wasm memory grown by the call: ${growth.join(', ')} (the copy, reused as the output, + the packed bands).`);
-  console.log('wasm has no FMA and 2-lane vectors: its ceiling is about 1/4 of the native peak above.');
+  console.log('wasm has no FMA and 2-lane vectors: a multiply and an add per multiply-add, 2 lanes; a core that issues two vector multiplies and two vector adds per cycle (Zen 3) then reaches half the native FMA peak above.');
   if (rows.some((r) => r.nativeThreads.count > 1)) console.log('native, N threads: denoise_parallel (std threads, one segment each; the same result as denoise).');
   if (THREADS > 1) console.log(`wasm, ${THREADS} threads: denoiseParallel (the package's worker threads, one segment each; the same result as denoise, in a SharedArrayBuffer).`);
   const copies = rows.filter((r) => r.wasm.copy).map((r) => `${r.label}: ${(r.wasm.copy * 1e3).toFixed(1)} ms`);
