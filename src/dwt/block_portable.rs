@@ -112,3 +112,32 @@ pub(super) fn inverse_block<const FMA: bool, const N: usize, const DENSE: bool>(
     }
     (e, o)
 }
+
+/// The forward block from an interleaved window `pw[i] = P[2k0 + i]`: per output, the even
+/// taps and the odd taps summed apart, `h(2l)·P[2k + 2l]` and `h(2l + 1)·P[2k + 2l + 1]`, and
+/// added at the end (the order of the `simd128` build's lanes, which is the one that runs it;
+/// this copy keeps the kernel's code the same on every target, and its tests).
+#[inline(always)]
+pub(super) fn forward_block_pairs<const N: usize>(
+    rec_lo: &[f64],
+    rec_hi: &[f64],
+    pw: &[f64],
+) -> ([f64; N], [f64; N]) {
+    let pairs = rec_lo.len() / 2;
+    assert!(rec_hi.len() == rec_lo.len() && pw.len() >= 2 * (N + pairs - 1));
+    let mut a = [0.0f64; N];
+    let mut d = [0.0f64; N];
+    for k in 0..N {
+        let (mut a_even, mut a_odd, mut d_even, mut d_odd) = (0.0, 0.0, 0.0, 0.0);
+        for l in 0..pairs {
+            let (e, o) = (pw[2 * (k + l)], pw[2 * (k + l) + 1]);
+            a_even += rec_lo[2 * l] * e;
+            a_odd += rec_lo[2 * l + 1] * o;
+            d_even += rec_hi[2 * l] * e;
+            d_odd += rec_hi[2 * l + 1] * o;
+        }
+        a[k] = a_even + a_odd;
+        d[k] = d_even + d_odd;
+    }
+    (a, d)
+}

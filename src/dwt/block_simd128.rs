@@ -8,10 +8,14 @@
 //! the 15 vector registers V8 has on x86-64), the tap loop inside.
 //!
 //! The operations and their order are those of the portable blocks without FMA
-//! (`acc + h·e` then `+ g·o`, per output), so the results are the same bits. WebAssembly
+//! (`acc + h·e` then `+ g·o`, per output), so the results are the same bits; so are those of
+//! the paired forward block, [`forward_block_pairs`], which the kernel runs in this build
+//! instead of [`forward_block`]. WebAssembly
 //! has no FMA: `FMA` is there for the kernel's one signature and is always false.
 
-use core::arch::wasm32::{f64x2_add, f64x2_mul, f64x2_splat, v128, v128_load, v128_store};
+use core::arch::wasm32::{
+    f64x2_add, f64x2_mul, f64x2_splat, i64x2_shuffle, v128, v128_load, v128_store,
+};
 
 /// Outputs per sub-block: 4 f64x2 accumulators per filter.
 const SUB: usize = 8;
@@ -122,4 +126,50 @@ pub(super) fn inverse_block<const FMA: bool, const N: usize, const DENSE: bool>(
         }
     }
     (e, o)
+}
+
+/// Outputs per sub-block of [`forward_block_pairs`]: one accumulator per output and filter,
+/// 4 + 4, with the two filter pairs and the input vector: no spills in V8.
+const PSUB: usize = 4;
+
+/// The forward block from `pw[i] = P[2k0 + i]` (an interleaved window, or the input itself):
+/// output k's accumulator gathers `[h(2l), h(2l + 1)] · [P[2k + 2l], P[2k + 2l + 1]]` over
+/// the tap pairs l, so its lanes hold the even and the odd taps' sums, which are added at the
+/// end. Against [`forward_block`]: no de-interleaved window, one vector load per output and
+/// tap pair, and the filters loaded as vectors rather than splatted.
+#[inline(always)]
+pub(super) fn forward_block_pairs<const N: usize>(
+    rec_lo: &[f64],
+    rec_hi: &[f64],
+    pw: &[f64],
+) -> ([f64; N], [f64; N]) {
+    let pairs = rec_lo.len() / 2;
+    assert!(N % PSUB == 0 && rec_hi.len() == rec_lo.len());
+    assert!(pw.len() >= 2 * (N + pairs - 1));
+    let (p, lp, hp) = (pw.as_ptr(), rec_lo.as_ptr(), rec_hi.as_ptr());
+    let mut a = [0.0f64; N];
+    let mut d = [0.0f64; N];
+    for h in (0..N).step_by(PSUB) {
+        let mut acc_a = [f64x2_splat(0.0); PSUB];
+        let mut acc_d = [f64x2_splat(0.0); PSUB];
+        for l in 0..pairs {
+            // SAFETY: 2l + 1 < taps (even), within both filters.
+            let (cl, ch) = unsafe { (load(lp, 2 * l), load(hp, 2 * l)) };
+            for b in 0..PSUB {
+                // SAFETY: 2(h + b + l) + 1 ≤ 2(N + pairs − 1) − 1, within `pw` (asserted).
+                let v = unsafe { load(p, 2 * (h + b + l)) };
+                acc_a[b] = f64x2_add(acc_a[b], f64x2_mul(cl, v));
+                acc_d[b] = f64x2_add(acc_d[b], f64x2_mul(ch, v));
+            }
+        }
+        // [even + odd] of two outputs at once: lanes 0 of both, plus lanes 1 of both.
+        for b in (0..PSUB).step_by(2) {
+            let sum = |x: v128, y: v128| {
+                f64x2_add(i64x2_shuffle::<0, 2>(x, y), i64x2_shuffle::<1, 3>(x, y))
+            };
+            store(&mut a, h + b, sum(acc_a[b], acc_a[b + 1]));
+            store(&mut d, h + b, sum(acc_d[b], acc_d[b + 1]));
+        }
+    }
+    (a, d)
 }

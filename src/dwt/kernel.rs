@@ -81,6 +81,15 @@ pub(crate) const MAX_TAPS: usize = 64;
 /// filter's tap pairs minus one.
 const WINDOW: usize = CHUNK + MAX_TAPS / 2;
 
+/// Whether the forward level runs the paired blocks (`forward_block_pairs`: one 2-lane
+/// accumulator per output, its even taps in one lane and its odd taps in the other, added at
+/// the end) on an interleaved window, or on straight input, instead of the polyphase blocks on
+/// de-interleaved windows. The `simd128` build does: in Node, 7.2M-sample denoise (into
+/// `out`) 164 → 151 ms, with the straight input half of that (median of 40 paired runs).
+/// Its sums are rounded in another order, so its bits differ from the portable blocks' (by
+/// about an ulp; the FMA copy's differ too).
+const PAIRED_BUILD: bool = cfg!(all(target_arch = "wasm32", target_feature = "simd128"));
+
 /// Copies `src` into the (possibly uninitialised) `dst` of the same length.
 #[inline(always)]
 fn write(dst: &mut [MaybeUninit<f64>], src: &[f64]) {
@@ -145,7 +154,7 @@ pub(crate) fn forward_level(
         return;
     }
     let _ = has_fma;
-    forward_generic::<false>(x, chain, len, rec_lo, rec_hi, cd);
+    forward_generic::<false, PAIRED_BUILD>(x, chain, len, rec_lo, rec_hi, cd);
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -158,11 +167,11 @@ unsafe fn forward_avx2(
     rec_hi: &[f64],
     cd: &mut [MaybeUninit<f64>],
 ) {
-    forward_generic::<true>(x, chain, len, rec_lo, rec_hi, cd);
+    forward_generic::<true, false>(x, chain, len, rec_lo, rec_hi, cd);
 }
 
 #[inline(always)]
-fn forward_generic<const FMA: bool>(
+fn forward_generic<const FMA: bool, const PAIRED: bool>(
     x: Option<&[f64]>,
     chain: &mut [f64],
     len: usize,
@@ -195,12 +204,15 @@ fn forward_generic<const FMA: bool>(
     } else {
         lo
     };
-    let mut even = [0.0f64; WINDOW];
-    let mut odd = [0.0f64; WINDOW];
+    // The chunk's window: interleaved for the paired blocks, else even | odd.
+    let mut win = [0.0f64; 2 * WINDOW];
     let mut k0 = 0;
     while k0 < half {
         let cnt = CHUNK.min(half - k0);
         let end = k0 + cnt + pairs - 1;
+        // The paired blocks read a chunk that is all interior (and whole blocks) straight
+        // from the input: the window would be a plain copy of it.
+        let direct;
         {
             let src: &[f64] = match x {
                 Some(x) => x,
@@ -217,26 +229,54 @@ fn forward_generic<const FMA: bool>(
                 }
             };
             let (a, b) = (lo.clamp(k0, end), hi.clamp(k0, end));
-            for u in (k0..a).chain(b..end) {
-                even[u - k0] = at(2 * u);
-                odd[u - k0] = at(2 * u + 1);
-            }
-            if b > a {
-                let pairs_in = src[2 * a - s0..2 * b - s0].chunks_exact(2);
-                for ((e, o), p) in even[a - k0..b - k0]
-                    .iter_mut()
-                    .zip(odd[a - k0..b - k0].iter_mut())
-                    .zip(pairs_in)
-                {
-                    *e = p[0];
-                    *o = p[1];
+            direct = PAIRED && a == k0 && b == end && cnt % BLOCK == 0;
+            if PAIRED && !direct {
+                // win[2i + p] = P[2(k0 + i) + p].
+                for u in (k0..a).chain(b..end) {
+                    win[2 * (u - k0)] = at(2 * u);
+                    win[2 * (u - k0) + 1] = at(2 * u + 1);
+                }
+                if b > a {
+                    win[2 * (a - k0)..2 * (b - k0)].copy_from_slice(&src[2 * a - s0..2 * b - s0]);
+                }
+            } else if !PAIRED {
+                let (even, odd) = win.split_at_mut(WINDOW);
+                for u in (k0..a).chain(b..end) {
+                    even[u - k0] = at(2 * u);
+                    odd[u - k0] = at(2 * u + 1);
+                }
+                if b > a {
+                    let pairs_in = src[2 * a - s0..2 * b - s0].chunks_exact(2);
+                    for ((e, o), p) in even[a - k0..b - k0]
+                        .iter_mut()
+                        .zip(odd[a - k0..b - k0].iter_mut())
+                        .zip(pairs_in)
+                    {
+                        *e = p[0];
+                        *o = p[1];
+                    }
                 }
             }
         }
         let mut b0 = 0;
         while b0 < cnt {
-            let (e, o) = (&even[b0..], &odd[b0..]);
-            let (a, d) = blocks::forward_block::<FMA, BLOCK>(rec_lo, rec_hi, e, o);
+            let (a, d) = if PAIRED {
+                let w: &[f64] = if direct {
+                    let src: &[f64] = match x {
+                        Some(x) => x,
+                        None => &chain[..len],
+                    };
+                    // Block b0 reads P[2(k0 + b0) ..], input position 2(k0 + b0) − s0 on.
+                    let at = 2 * (k0 + b0) - s0;
+                    &src[at..at + 2 * (BLOCK + pairs - 1)]
+                } else {
+                    &win[2 * b0..]
+                };
+                blocks::forward_block_pairs::<BLOCK>(rec_lo, rec_hi, w)
+            } else {
+                let (even, odd) = win.split_at(WINDOW);
+                blocks::forward_block::<FMA, BLOCK>(rec_lo, rec_hi, &even[b0..], &odd[b0..])
+            };
             let m = BLOCK.min(cnt - b0);
             let k = k0 + b0;
             if m == BLOCK {
@@ -429,13 +469,21 @@ mod tests {
         out
     }
 
-    fn forward(fma: bool, x: Option<&[f64]>, chain: &mut [f64], n: usize, w: &Wavelet) -> Vec<f64> {
+    /// The forward level: the FMA copy, or the portable one with the polyphase blocks or
+    /// (`paired`, as the `simd128` build runs it) the paired blocks.
+    fn forward(
+        (fma, paired): (bool, bool),
+        x: Option<&[f64]>,
+        chain: &mut [f64],
+        n: usize,
+        w: &Wavelet,
+    ) -> Vec<f64> {
         let mut d = vec![f64::NAN; n.div_ceil(2)];
         let (lo, hi) = (w.rec_lo(), w.rec_hi());
-        if fma {
-            forward_generic::<true>(x, chain, n, lo, hi, as_out(&mut d));
-        } else {
-            forward_generic::<false>(x, chain, n, lo, hi, as_out(&mut d));
+        match (fma, paired) {
+            (true, _) => forward_generic::<true, false>(x, chain, n, lo, hi, as_out(&mut d)),
+            (false, false) => forward_generic::<false, false>(x, chain, n, lo, hi, as_out(&mut d)),
+            (false, true) => forward_generic::<false, true>(x, chain, n, lo, hi, as_out(&mut d)),
         }
         d
     }
@@ -449,7 +497,8 @@ mod tests {
         }
     }
 
-    /// Both copies of each level (portable and FMA) agree with the literal formulas, reading
+    /// Both copies of each level (portable and FMA; the portable forward also with the
+    /// paired blocks of the `simd128` build) agree with the literal formulas, reading
     /// the input from a separate slice or in place, on lengths from 1 to several chunks, and
     /// with detail bands that are mostly zero (the inverse's skipped blocks).
     #[test]
@@ -464,6 +513,9 @@ mod tests {
             1025,
             2 * CHUNK + 37,
             4 * CHUNK + 1,
+            // Chunks whose whole window is interior: the paired blocks read the input itself.
+            6 * CHUNK + 3,
+            8 * CHUNK,
         ]);
         for n in sizes {
             for name in ["haar", "db2", "db10", "coif5", "db20"] {
@@ -472,16 +524,16 @@ mod tests {
                 let x: Vec<f64> = (0..n).map(|i| ((i * 37 % 11) as f64 - 5.0) / 3.0).collect();
                 let (na, nd) = naive_forward(&x, lo, hi);
                 let h = n.div_ceil(2);
-                for fma in [false, true] {
+                for (fma, paired) in [(false, false), (false, true), (true, false)] {
                     let mut chain = vec![f64::NAN; h];
-                    let d = forward(fma, Some(&x), &mut chain, n, &w);
+                    let d = forward((fma, paired), Some(&x), &mut chain, n, &w);
                     let mut in_place = x.clone();
-                    let d2 = forward(fma, None, &mut in_place, n, &w);
+                    let d2 = forward((fma, paired), None, &mut in_place, n, &w);
                     for k in 0..h {
                         let ok = |a: f64, b: f64| (a - b).abs() < 1e-13;
                         assert!(
                             ok(chain[k], na[k]) && ok(d[k], nd[k]),
-                            "{name} n={n} fma={fma}"
+                            "{name} n={n} fma={fma} paired={paired}"
                         );
                         assert!(chain[k] == in_place[k] && d[k] == d2[k]);
                     }
