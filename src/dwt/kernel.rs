@@ -27,7 +27,9 @@
 //! in [`block_portable`](super::block_portable), which LLVM vectorises; on x86-64 a copy of
 //! the levels compiled for AVX2 + FMA is chosen at run time when the processor has them. The
 //! WebAssembly build with `simd128` uses [`block_simd128`](super::block_simd128) instead:
-//! f64x2 intrinsics with the accumulators in registers, the same operations in the same order.
+//! f64x2 intrinsics with the accumulators in registers, the same operations in the same order
+//! in the inverse; its forward runs the paired blocks on interleaved input (see
+//! [`PAIRED_BUILD`]), whose sums are rounded in another order.
 //!
 //! # Streaming, in place, one chunk at a time
 //! A level runs over chunks of [`CHUNK`] outputs. Each chunk first copies the input window it
